@@ -1,0 +1,12 @@
+# Sanitizer builds: -DAOTRACK_SANITIZE=address (ASan + UBSan) or -DAOTRACK_SANITIZE=thread (TSan).
+set(AOTRACK_SANITIZE "" CACHE STRING "Sanitizer build: '', 'address' (ASan+UBSan) or 'thread' (TSan)")
+set_property(CACHE AOTRACK_SANITIZE PROPERTY STRINGS "" address thread)
+if(AOTRACK_SANITIZE STREQUAL "address")
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+elseif(AOTRACK_SANITIZE STREQUAL "thread")
+  add_compile_options(-fsanitize=thread -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=thread)
+elseif(NOT AOTRACK_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "AOTRACK_SANITIZE must be '', 'address' or 'thread', not '${AOTRACK_SANITIZE}'")
+endif()
