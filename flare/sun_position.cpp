@@ -73,7 +73,7 @@ double mean_obliquity_arcsec(double jme) {
   return value;
 }
 
-// 3.12: SPA's atmospheric refraction correction in degrees for airless elevation e0_deg.
+// 3.14.2: SPA's atmospheric refraction correction in degrees for airless elevation e0_deg.
 double refraction_correction_deg(double e0_deg, const Atmosphere& atm) {
   if (e0_deg < -(kSunRadiusDeg + atm.refraction_deg)) return 0.0;
   return (atm.pressure_mbar / 1010.0) * (283.0 / (273.0 + atm.temperature_c)) * 1.02 /

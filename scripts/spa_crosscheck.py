@@ -149,8 +149,8 @@ def main():
     print(f"azimuth |diff| deg: max {daz.max():.3e}  median {np.median(daz):.3e}  "
           f"max diff/tolerance {az_ratio.max():.3f}")
     dt_gap = delta_t - native_dt
-    print(f"delta T given (ours, imposed on astropy): {delta_t.min():.2f} .. {delta_t.max():.2f} s; "
-          f"astropy's own TT-UTC would differ by {dt_gap.min():+.2f} .. {dt_gap.max():+.2f} s")
+    print(f"delta T given (ours, imposed on astropy): {delta_t.min():.2f} .. {delta_t.max():.2f} "
+          f"s; astropy's own TT-UTC would differ by {dt_gap.min():+.2f} .. {dt_gap.max():+.2f} s")
     for i in np.argsort(-np.maximum(dz / ZENITH_TOL_DEG, az_ratio))[:3]:
         print(f"  worst: {iso[i]} lat {lat[i]:.4f} lon {lon[i]:.4f} alt {alt[i]:.0f}: zenith ours "
               f"{our_zenith[i]:.6f} astropy {ref_zenith[i]:.6f}; azimuth ours {our_azimuth[i]:.6f} "

@@ -1,3 +1,3 @@
 aotrack_add_test(flare_sun_position_test SOURCES sun_position_test.cpp LIBS aotrack_flare)
-#aotrack_add_test(flare_spa_crosscheck_test SOURCES spa_crosscheck_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_spa_crosscheck_test SOURCES spa_crosscheck_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_sun_in_camera_test SOURCES sun_in_camera_test.cpp LIBS aotrack_flare)

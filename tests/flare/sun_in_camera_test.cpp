@@ -25,8 +25,8 @@ core::CameraModel forward_camera() {
 }
 
 TEST(SunInCamera, SunAheadIsAtThePrincipalPoint) {
-  const auto s = sun_in_camera(ned_dir(90, 0), core::R_BN_from_euler(core::EulerZYX::from_deg(0, 0, 90)),
-                               forward_camera());
+  const auto s = sun_in_camera(
+      ned_dir(90, 0), core::R_BN_from_euler(core::EulerZYX::from_deg(0, 0, 90)), forward_camera());
   EXPECT_TRUE(s.image.in_image);
   EXPECT_NEAR(s.image.pixel.x(), 511.5, 1e-9);
   EXPECT_NEAR(s.image.pixel.y(), 383.5, 1e-9);
@@ -41,10 +41,13 @@ TEST(SunInCamera, AlphaOfAHorizonSunEqualsTheRollAngle) {
   for (int i = 0; i < 500; ++i) {
     const double phi = roll(rng);
     const double b = beta(rng);
-    const auto s = sun_in_camera(ned_dir(b, 0), core::R_BN_from_euler(core::EulerZYX::from_deg(phi, 0, 0)),
-                                 forward_camera());
+    const auto s =
+        sun_in_camera(ned_dir(b, 0), core::R_BN_from_euler(core::EulerZYX::from_deg(phi, 0, 0)),
+                      forward_camera());
     EXPECT_NEAR(rad2deg(core::line_angle_diff(s.line.alpha_rad, deg2rad(phi))), 0, 1e-9);
-    EXPECT_EQ(s.line.side, core::LineSide::kPositive);  // to the right: positive side
+    // The positive side points along (cos alpha, -sin alpha), i.e. into the upper half of the
+    // image: a sun to the right is on it when the right wing is down (alpha = phi >= 0).
+    EXPECT_EQ(s.line.side, phi >= 0 ? core::LineSide::kPositive : core::LineSide::kNegative);
   }
 }
 

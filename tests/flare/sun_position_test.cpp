@@ -43,7 +43,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 const SunObserver kGolden{39.742476, -105.1786, 1830.14};
 const Atmosphere kGoldenAtm{820.0, 11.0, 0.5667};
 
-// The report's example (Table A5.1 / spa_tester): 2003-10-17 12:30:30 at UTC-7.
+// The report's worked example: 2003-10-17 12:30:30 at UTC-7 (19:30:30 UTC), Golden, CO.
 TEST(SunPosition, ReproducesPublishedExample) {
   const double jd_ut = jd_utc(2003, 10, 17, 19, 30, 30.0);
   EXPECT_NEAR(jd_ut, 2452930.312847222, 1e-9);

@@ -1,0 +1,121 @@
+#pragma once
+// The description of a recorded flight (the content of sequence.yaml) as typed structs: the
+// cameras with their models, mounts and frame locations, the nav and attitude sources, the DTM
+// and the truth files. The on-disk format is specified in docs/sequence-format.md; the YAML side
+// (load, validate, save) lives in config/sequence_yaml.h, the CSV side in core/sequence_csv.h.
+//
+// Paths inside a SequenceDescription are as written in sequence.yaml: relative paths are relative
+// to the sequence directory (resolve them with resolve_path()).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/rotation.h"
+#include "core/time.h"
+
+namespace aotrack::core {
+
+// The current on-disk format version. Readers reject other versions by name.
+constexpr int kSequenceFormatVersion = 1;
+
+enum class AltitudeReference { kEllipsoid, kMsl };  // WGS84 ellipsoid or mean sea level (geoid)
+
+enum class FramesKind { kImages, kVideo };
+
+// Where a camera's frames are.
+struct FramesSpec {
+  FramesKind kind = FramesKind::kImages;
+  // kImages: the folder holding the image files; kVideo: the video file.
+  std::filesystem::path path;
+  // The frame table: frame_index, utc_ns of mid-exposure[, file]. Default <path>/timestamps.csv
+  // for images, <video stem>.timestamps.csv beside a video (see default_timestamps_path()).
+  std::filesystem::path timestamps;
+  // kImages, for rows of timestamps.csv without a `file` column: the file name with the frame
+  // index substituted for "{index}" or zero-padded for "{index:0N}" (N in 1..12).
+  std::string pattern = "{index:06}.png";
+};
+
+// One camera: model, mount and (in a sequence) its frames. A standalone camera file
+// (config/cameras/*.yaml) has no frames.
+struct CameraSpec {
+  std::string id;               // [A-Za-z0-9_-]+, unique in a sequence
+  std::string description;      // free text, e.g. "nose pod left, 8 MP, 16 mm"
+  Intrinsics intrinsics;        // resolution, fx fy cx cy [px], distortion (OpenCV 5-term)
+  EulerZYX mount;               // camera mount relative to body [rad]; see R_CB_from_mount()
+  std::optional<FramesSpec> frames;
+  // The camera file this came from when sequence.yaml referenced one (informational; savers
+  // write the camera inline so a sequence is self-contained).
+  std::filesystem::path source_file;
+
+  CameraModel model() const { return CameraModel(intrinsics, R_CB_from_mount(mount)); }
+};
+
+// A nav (GPS) source: nav.csv.
+struct NavSourceSpec {
+  std::filesystem::path file = "nav.csv";
+  AltitudeReference altitude_reference = AltitudeReference::kEllipsoid;
+  double max_gap_s = 2.0;  // a frame between two samples farther apart than this has no nav
+  std::string description;  // free text, e.g. "Garmin G1000 GPS, 1 Hz"
+};
+
+// An attitude (IMU/AHRS) source: attitude.csv. Yaw is the true heading.
+struct AttitudeSourceSpec {
+  std::filesystem::path file = "attitude.csv";
+  double max_gap_s = 1.0;  // a frame between two samples farther apart than this has no attitude
+  std::string description;
+};
+
+// Optional truth files, relative paths; empty = absent.
+struct TruthSpec {
+  std::filesystem::path ownship;       // truth/ownship.csv
+  std::filesystem::path intruders;     // truth/intruders.csv
+  std::filesystem::path flare;         // truth/flare.csv
+  std::filesystem::path flare_ghosts;  // truth/flare_ghosts.csv
+  std::filesystem::path visibility;    // truth/visibility.csv
+  // Folder with one subfolder per camera id holding {index:06}.png, 8-bit, 255 = sky, 0 = not.
+  std::filesystem::path sky_mask;
+  bool any() const {
+    return !ownship.empty() || !intruders.empty() || !flare.empty() || !flare_ghosts.empty() ||
+           !visibility.empty() || !sky_mask.empty();
+  }
+};
+
+struct SequenceDescription {
+  int format_version = kSequenceFormatVersion;
+  std::string name;
+  std::string description;  // free text
+  UtcNs start_utc = 0;      // nominal start of the recording
+  std::vector<CameraSpec> cameras;  // may be empty (a meta-only sequence, e.g. an imported log)
+  std::optional<NavSourceSpec> nav;
+  std::optional<AttitudeSourceSpec> attitude;
+  std::filesystem::path dtm;  // optional; a GDAL-readable elevation model
+  TruthSpec truth;
+
+  const CameraSpec* find_camera(const std::string& id) const;
+};
+
+// The standard truth file names (what the simulator writes), relative to the sequence directory.
+TruthSpec standard_truth_paths();
+
+// The frame table path to use when FramesSpec::timestamps is empty.
+std::filesystem::path default_timestamps_path(const FramesSpec& frames);
+
+// The file name of a frame from a pattern; nullopt when the pattern is malformed (no "{index}"
+// or "{index:0N}" token, or N out of range). Negative indices are rejected.
+std::optional<std::string> frame_file_name(const std::string& pattern, std::int64_t index);
+// True when the pattern is well formed (exactly one index token, no path separators).
+bool valid_frame_pattern(const std::string& pattern);
+// Camera ids: non-empty, [A-Za-z0-9_-] only (they name folders and CSV fields).
+bool valid_camera_id(const std::string& id);
+
+// dir / p when p is relative, p itself when absolute.
+std::filesystem::path resolve_path(const std::filesystem::path& dir, const std::filesystem::path& p);
+
+const char* to_string(AltitudeReference r);  // "ellipsoid" | "msl"
+const char* to_string(FramesKind k);         // "images" | "video"
+
+}  // namespace aotrack::core
