@@ -34,10 +34,13 @@ asan: deps
 	cmake --build build-asan -j $(JOBS)
 	cd build-asan && ctest --output-on-failure -j $(JOBS)
 
+# TSan needs an instrumented oneTBB (scripts/build-tsan-tbb builds Debian's source package).
+# It runs the tests labelled `tsan` (the pipeline runtime and the daemon's threaded tests).
 tsan: deps
-	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAOTRACK_SANITIZE=thread -DAOTRACK_BUILD_BENCH=OFF
-	cmake --build build-tsan -j $(JOBS)
-	cd build-tsan && ctest --output-on-failure -j $(JOBS)
+	./scripts/build-tsan-tbb
+	cmake -S . -B build-tsan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DAOTRACK_SANITIZE=thread -DAOTRACK_BUILD_BENCH=OFF -DCMAKE_PREFIX_PATH=$(CURDIR)/build-tsan-deps/prefix
+	cmake --build build-tsan -j $(JOBS) --target aotrack_tsan_tests
+	cd build-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j $(JOBS) -L tsan
 
 format:
 	git ls-files '*.cpp' '*.h' | xargs clang-format -i
@@ -46,4 +49,4 @@ tidy: build
 	git ls-files '*.cpp' | grep -v '^tests/' | xargs clang-tidy -p $(BUILD_DIR) --quiet
 
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-tsan-deps
