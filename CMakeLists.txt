@@ -25,6 +25,9 @@ find_package(spdlog REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(SYSTEMD REQUIRED IMPORTED_TARGET libsystemd)
 
 # Warnings for our own targets only.
 add_library(aotrack_warnings INTERFACE)
@@ -36,7 +39,13 @@ endif()
 
 # Modules, lowest first: dependencies point down (app -> modules -> core).
 add_subdirectory(core)
+add_subdirectory(config)
 add_subdirectory(flare)
+add_subdirectory(terrain)
+add_subdirectory(detectors)
+add_subdirectory(tracking)
+add_subdirectory(capture)
+add_subdirectory(sim)
 add_subdirectory(app)
 
 if(AOTRACK_BUILD_TESTS)

@@ -3,9 +3,26 @@ add_library(aotrack_app_commands
   sun_report.cpp
   sun_command.cpp
   demo_command.cpp
+  flare_json.cpp
+  flare_command.cpp
+  sim_command.cpp
+  import_command.cpp
+  info_command.cpp
+  horizon_command.cpp
+  skymask_command.cpp
 )
 target_link_libraries(aotrack_app_commands
-  PUBLIC aotrack_core aotrack_flare CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC aotrack_core aotrack_config aotrack_flare aotrack_sim aotrack_capture aotrack_terrain CLI11::CLI11 nlohmann_json::nlohmann_json
+  PRIVATE aotrack_warnings)
+
+# The daemon's service plumbing: metrics text, HTTP status, systemd notify.
+add_library(aotrack_app_service
+  metrics_text.cpp
+  status_server.cpp
+  systemd_notifier.cpp
+)
+target_link_libraries(aotrack_app_service
+  PUBLIC aotrack_core nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::SYSTEMD
   PRIVATE aotrack_warnings)
 
 add_executable(aotrack main.cpp)

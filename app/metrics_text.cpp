@@ -1,0 +1,110 @@
+#include "app/metrics_text.h"
+
+#include <cstdio>
+#include <sstream>
+
+namespace aotrack::app {
+namespace {
+
+std::string seconds(std::int64_t ns) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", static_cast<double>(ns) * 1e-9);
+  return buf;
+}
+
+void header(std::ostringstream& o, const char* name, const char* type, const char* help) {
+  o << "# HELP " << name << ' ' << help << "\n# TYPE " << name << ' ' << type << '\n';
+}
+
+}  // namespace
+
+std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& s) {
+  std::ostringstream o;
+  header(o, "aotrack_frames_total", "counter", "Frames by outcome.");
+  o << "aotrack_frames_total{outcome=\"submitted\"} " << r.submitted << '\n'
+    << "aotrack_frames_total{outcome=\"completed\"} " << r.completed << '\n'
+    << "aotrack_frames_total{outcome=\"dropped_input\"} " << r.dropped_input << '\n'
+    << "aotrack_frames_total{outcome=\"dropped_late\"} " << r.dropped_late << '\n'
+    << "aotrack_frames_total{outcome=\"failed\"} " << r.failed << '\n'
+    << "aotrack_frames_total{outcome=\"degraded\"} " << r.degraded << '\n';
+  header(o, "aotrack_stage_latency_seconds", "summary", "Time spent inside each stage.");
+  for (const core::StageReport& st : r.stages) {
+    const auto& l = st.latency;
+    for (auto [q, v] : {std::pair{"0.5", l.p50_ns}, {"0.9", l.p90_ns}, {"0.99", l.p99_ns}}) {
+      o << "aotrack_stage_latency_seconds{stage=\"" << st.name << "\",quantile=\"" << q << "\"} "
+        << seconds(v) << '\n';
+    }
+    o << "aotrack_stage_latency_seconds_sum{stage=\"" << st.name << "\"} "
+      << seconds(static_cast<std::int64_t>(l.mean_ns * static_cast<double>(l.count))) << '\n'
+      << "aotrack_stage_latency_seconds_count{stage=\"" << st.name << "\"} " << l.count << '\n';
+  }
+  header(o, "aotrack_stage_latency_max_seconds", "gauge", "Largest time inside each stage.");
+  for (const core::StageReport& st : r.stages) {
+    o << "aotrack_stage_latency_max_seconds{stage=\"" << st.name << "\"} "
+      << seconds(st.latency.max_ns) << '\n';
+  }
+  header(o, "aotrack_stage_deadline_misses_total", "counter",
+         "Frames a stage found past their deadline.");
+  for (const core::StageReport& st : r.stages) {
+    o << "aotrack_stage_deadline_misses_total{stage=\"" << st.name << "\"} " << st.late << '\n';
+  }
+  header(o, "aotrack_stage_queue_depth", "gauge", "Frames waiting for each stage.");
+  for (const core::StageReport& st : r.stages) {
+    o << "aotrack_stage_queue_depth{stage=\"" << st.name << "\"} " << st.waiting << '\n';
+  }
+  header(o, "aotrack_stage_queue_depth_max", "gauge", "Most frames ever waiting for a stage.");
+  for (const core::StageReport& st : r.stages) {
+    o << "aotrack_stage_queue_depth_max{stage=\"" << st.name << "\"} " << st.waiting_max << '\n';
+  }
+  header(o, "aotrack_input_queue_depth", "gauge", "Frames waiting to enter the pipeline.");
+  o << "aotrack_input_queue_depth " << r.input_depth << '\n';
+  header(o, "aotrack_frames_in_flight", "gauge", "Frames inside the stages.");
+  o << "aotrack_frames_in_flight " << r.in_flight << '\n';
+  header(o, "aotrack_end_to_end_latency_seconds", "summary", "Capture to tracks out.");
+  const auto& e = r.end_to_end;
+  for (auto [q, v] : {std::pair{"0.5", e.p50_ns}, {"0.9", e.p90_ns}, {"0.99", e.p99_ns}}) {
+    o << "aotrack_end_to_end_latency_seconds{quantile=\"" << q << "\"} " << seconds(v) << '\n';
+  }
+  o << "aotrack_end_to_end_latency_seconds_count " << e.count << '\n';
+  header(o, "aotrack_active_tracks", "gauge", "Tracks alive (any status).");
+  o << "aotrack_active_tracks " << s.active_tracks << '\n';
+  header(o, "aotrack_valid_tracks", "gauge", "Confirmed tracks that no filter rejected.");
+  o << "aotrack_valid_tracks " << s.valid_tracks << '\n';
+  header(o, "aotrack_up", "gauge", "Subsystem health, 1 = ok.");
+  o << "aotrack_up{subsystem=\"camera\"} " << (s.camera_connected ? 1 : 0) << '\n'
+    << "aotrack_up{subsystem=\"meta\"} " << (s.meta_fresh ? 1 : 0) << '\n'
+    << "aotrack_up{subsystem=\"dtm\"} " << (s.dtm_available ? 1 : 0) << '\n';
+  return o.str();
+}
+
+nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s) {
+  nlohmann::json j;
+  j["state"] = s.state;
+  j["faults"] = s.faults;
+  j["camera_connected"] = s.camera_connected;
+  j["meta_fresh"] = s.meta_fresh;
+  j["dtm_available"] = s.dtm_available;
+  j["flare_method"] = s.flare_method;
+  j["tracks"] = {{"active", s.active_tracks}, {"valid", s.valid_tracks}};
+  j["frames"] = {{"submitted", r.submitted},         {"completed", r.completed},
+                 {"dropped_input", r.dropped_input}, {"dropped_late", r.dropped_late},
+                 {"failed", r.failed},               {"degraded", r.degraded},
+                 {"in_flight", r.in_flight},         {"input_queue_depth", r.input_depth}};
+  auto lat = [](const core::LatencySummary& l) {
+    return nlohmann::json{{"p50_ms", l.p50_ns * 1e-6}, {"p90_ms", l.p90_ns * 1e-6},
+                          {"p99_ms", l.p99_ns * 1e-6}, {"max_ms", l.max_ns * 1e-6},
+                          {"count", l.count}};
+  };
+  nlohmann::json stages = nlohmann::json::object();
+  for (const core::StageReport& st : r.stages) {
+    stages[st.name] = {{"latency", lat(st.latency)},
+                       {"deadline_misses", st.late},
+                       {"queue_depth", st.waiting},
+                       {"queue_depth_max", st.waiting_max}};
+  }
+  j["stages"] = stages;
+  j["end_to_end"] = lat(r.end_to_end);
+  return j;
+}
+
+}  // namespace aotrack::app

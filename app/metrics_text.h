@@ -1,0 +1,27 @@
+#pragma once
+// The daemon's metrics in the Prometheus text exposition format (version 0.0.4) and its status
+// as JSON. No Prometheus C++ client is packaged in Debian 12, so the format is written here.
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "core/pipeline_config.h"
+
+namespace aotrack::app {
+
+// Service-level facts beside the pipeline counters.
+struct ServiceStatus {
+  std::string state = "starting";  // starting | running | degraded | stopping
+  std::int64_t active_tracks = 0;
+  std::int64_t valid_tracks = 0;
+  bool camera_connected = false;
+  bool meta_fresh = false;     // nav and attitude recent enough for the sun-based flare line
+  bool dtm_available = false;  // sky mask and ground-clutter filter from a DTM
+  std::string flare_method;    // last frame's flare method: sun | sun_in_frame | image
+  std::vector<std::string> faults;  // current degradations, human-readable
+};
+
+std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& s);
+nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s);
+
+}  // namespace aotrack::app

@@ -1,0 +1,57 @@
+#include "app/status_server.h"
+
+#include <httplib.h>
+
+namespace aotrack::app {
+
+StatusServer::StatusServer(StatusServerConfig config, std::function<std::string()> metrics,
+                           std::function<std::string()> status)
+    : cfg_(std::move(config)), metrics_(std::move(metrics)), status_(std::move(status)) {}
+
+StatusServer::~StatusServer() { stop(); }
+
+core::Result<int> StatusServer::start() {
+  server_ = std::make_unique<httplib::Server>();
+  // httplib's default adds SO_REUSEPORT, which would let a second daemon share the port
+  // silently; keep only SO_REUSEADDR so a port in use is a clear error.
+  server_->set_socket_options([](int sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  server_->Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(metrics_(), "text/plain; version=0.0.4; charset=utf-8");
+  });
+  server_->Get("/status", [this](const httplib::Request&, httplib::Response& res) {
+    res.set_content(status_(), "application/json");
+  });
+  if (cfg_.port == 0) {
+    port_ = server_->bind_to_any_port(cfg_.bind_address);
+    if (port_ < 0) return core::Error{"status server: cannot bind " + cfg_.bind_address};
+  } else {
+    if (!server_->bind_to_port(cfg_.bind_address, cfg_.port)) {
+      return core::Error{"status server: cannot bind " + cfg_.bind_address + ":" +
+                         std::to_string(cfg_.port)};
+    }
+    port_ = cfg_.port;
+  }
+  // bind_to_port() already listens: connections queue in the backlog until the accept loop runs.
+  listener_done_ = false;
+  thread_ = std::thread([this] {
+    server_->listen_after_bind();
+    listener_done_ = true;
+  });
+  return port_;
+}
+
+void StatusServer::stop() {
+  // httplib's stop() is a no-op until the accept loop has started; a stop() racing a fresh
+  // start() would leave the thread listening forever. The loop starts at once, so wait for it.
+  while (server_ && thread_.joinable() && !server_->is_running() && !listener_done_) {
+    std::this_thread::yield();
+  }
+  if (server_) server_->stop();
+  if (thread_.joinable()) thread_.join();
+  server_.reset();
+}
+
+}  // namespace aotrack::app
