@@ -1,0 +1,137 @@
+// The live UDP meta input on real loopback sockets.
+#include "capture/udp_meta_input.h"
+
+#include <arpa/inet.h>
+#include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <mutex>
+#include <vector>
+
+#include "core/angles.h"
+
+namespace aotrack::capture {
+namespace {
+
+void send_udp(int port, const std::string& payload) {
+  const int fd = ::socket(AF_INET, SOCK_DGRAM, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_port = htons(static_cast<std::uint16_t>(port));
+  ::inet_pton(AF_INET, "127.0.0.1", &a.sin_addr);
+  ::sendto(fd, payload.data(), payload.size(), 0, reinterpret_cast<sockaddr*>(&a), sizeof a);
+  ::close(fd);
+}
+
+std::string nmea(const std::string& body) {
+  unsigned sum = 0;
+  for (char c : body) sum ^= static_cast<unsigned char>(c);
+  char buf[8];
+  std::snprintf(buf, sizeof buf, "*%02X", sum);
+  return "$" + body + buf + "\r\n";
+}
+
+struct Collected {
+  std::mutex m;
+  std::condition_variable cv;
+  std::vector<core::NavSample> nav;
+  std::vector<core::AttitudeSample> att;
+  std::vector<std::string> errors;
+  // Waits on the condition (not a sleep): returns false after a generous safety timeout.
+  bool wait_for(std::size_t n_nav, std::size_t n_att, std::size_t n_err) {
+    std::unique_lock<std::mutex> l(m);
+    return cv.wait_for(l, std::chrono::seconds(20), [&] {
+      return nav.size() >= n_nav && att.size() >= n_att && errors.size() >= n_err;
+    });
+  }
+};
+
+UdpMetaInput::Sink sink_for(Collected& c) {
+  UdpMetaInput::Sink s;
+  s.nav = [&c](const core::NavSample& n) {
+    std::lock_guard<std::mutex> l(c.m);
+    c.nav.push_back(n);
+    c.cv.notify_all();
+  };
+  s.attitude = [&c](const core::AttitudeSample& a) {
+    std::lock_guard<std::mutex> l(c.m);
+    c.att.push_back(a);
+    c.cv.notify_all();
+  };
+  s.error = [&c](const std::string& e) {
+    std::lock_guard<std::mutex> l(c.m);
+    c.errors.push_back(e);
+    c.cv.notify_all();
+  };
+  return s;
+}
+
+TEST(UdpMetaInput, ReceivesNmeaAndAttitudeOnLoopback) {
+  const core::UtcNs day = core::days_from_civil(2022, 8, 25) * core::kNsPerDay;
+  core::ManualClock clock(day + (14 * 3600 + 45 * 60) * core::kNsPerSecond + 200'000'000);
+  Collected c;
+  UdpMetaInputConfig cfg;
+  cfg.nmea_port = 0;
+  cfg.attitude_port = 0;
+  UdpMetaInput in(cfg, sink_for(c), clock);
+  auto started = in.start();
+  ASSERT_TRUE(started) << started.error().message;
+  ASSERT_GT(in.nmea_port(), 0);
+  ASSERT_GT(in.attitude_port(), 0);
+  send_udp(in.nmea_port(), nmea("GPGSV,3,1,11,03,03,111,00") +
+                               nmea("GNGGA,144500.00,4657.000,N,00727.000,E,1,12,0.8,2240.0,M,48.5,M,,"));
+  send_udp(in.attitude_port(), R"({"type":"attitude","utc_ns":)" +
+                                   std::to_string(day + (14 * 3600 + 45 * 60) * core::kNsPerSecond) +
+                                   R"(,"roll_deg":3,"pitch_deg":2,"yaw_deg":245})");
+  send_udp(in.attitude_port(), "{\"type\":\"attitude\"");     // truncated: counted error
+  send_udp(in.nmea_port(), "$GNGGA,garbage*00\r\n");          // bad checksum: counted error
+  ASSERT_TRUE(c.wait_for(1, 1, 2));
+  in.stop();
+  EXPECT_EQ(c.nav[0].utc_ns, day + (14 * 3600 + 45 * 60) * core::kNsPerSecond);
+  EXPECT_NEAR(c.nav[0].position.alt_m, 2240.0 + 48.5, 1e-9);
+  EXPECT_NEAR(core::rad2deg(c.nav[0].position.lat_rad), 46.95, 1e-9);
+  EXPECT_NEAR(core::rad2deg(c.att[0].euler().roll), 3.0, 1e-9);
+  EXPECT_EQ(in.counters().parse_errors.load(), 2u);
+  EXPECT_EQ(in.counters().ignored_sentences.load(), 1u);  // the GSV sentence
+  EXPECT_EQ(in.counters().last_latency_ns.load(), 200'000'000);
+}
+
+TEST(UdpMetaInput, SharedPortAcceptsBothKinds) {
+  core::ManualClock clock(0);
+  Collected c;
+  // Find a free port by binding an ephemeral one first.
+  UdpMetaInputConfig probe_cfg;
+  probe_cfg.nmea_port = 0;
+  UdpMetaInput probe(probe_cfg, {}, clock);
+  ASSERT_TRUE(probe.start());
+  const int port = probe.nmea_port();
+  probe.stop();
+  UdpMetaInputConfig cfg;
+  cfg.nmea_port = port;
+  cfg.attitude_port = port;
+  UdpMetaInput in(cfg, sink_for(c), clock);
+  auto started = in.start();
+  ASSERT_TRUE(started) << started.error().message;
+  send_udp(port, R"({"type":"attitude","utc_ns":5,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})");
+  send_udp(port, nmea("GPGGA,000000.00,4657.000,N,00727.000,E,1,12,0.8,500.0,M,,M,,"));
+  ASSERT_TRUE(c.wait_for(1, 1, 0));
+}
+
+TEST(UdpMetaInput, BindErrorNamesAddressAndPort) {
+  core::ManualClock clock(0);
+  UdpMetaInputConfig cfg;
+  cfg.bind_address = "not-an-ip";
+  cfg.nmea_port = 0;
+  UdpMetaInput in(cfg, {}, clock);
+  auto r = in.start();
+  ASSERT_FALSE(r);
+  EXPECT_NE(r.error().message.find("not-an-ip"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace aotrack::capture

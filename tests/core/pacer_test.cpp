@@ -1,0 +1,45 @@
+#include "core/pacer.h"
+
+#include <gtest/gtest.h>
+
+namespace aotrack::core {
+namespace {
+
+constexpr std::int64_t kMs = 1'000'000;
+
+TEST(Pacer, RealTimeMapsRecordedOntoWallTime) {
+  ManualClock clock(5'000 * kMs);
+  ManualSleeper sleeper(clock);
+  Pacer p(clock, sleeper, 1.0);
+  p.start(1'000 * kMs);
+  EXPECT_EQ(p.wall_for(1'100 * kMs), 5'100 * kMs);
+  EXPECT_EQ(p.wait_until(1'250 * kMs), 5'250 * kMs);
+  EXPECT_EQ(clock.now(), 5'250 * kMs);
+  // An event already due does not move time backwards.
+  EXPECT_EQ(p.wait_until(1'200 * kMs), 5'200 * kMs);
+  EXPECT_EQ(clock.now(), 5'250 * kMs);
+}
+
+TEST(Pacer, SpeedFactorAndAsFastAsPossible) {
+  ManualClock clock(0);
+  ManualSleeper sleeper(clock);
+  Pacer fast(clock, sleeper, 4.0);
+  fast.start(0);
+  EXPECT_EQ(fast.wait_until(400 * kMs), 100 * kMs);
+  Pacer max(clock, sleeper, 0.0);
+  max.start(0);
+  const UtcNs before = clock.now();
+  EXPECT_EQ(max.wait_until(10'000 * kMs), before);  // never waits
+  EXPECT_EQ(clock.now(), before);
+}
+
+TEST(RealSleeper, ReturnsAtOnceForAPastTime) {
+  SystemClock clock;
+  RealSleeper s;
+  const UtcNs t = clock.now();
+  s.sleep_until(t - kMs);
+  EXPECT_GE(clock.now(), t);
+}
+
+}  // namespace
+}  // namespace aotrack::core
