@@ -1,0 +1,246 @@
+#include "config/daemon_config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "config/camera_yaml.h"
+#include "config/yaml_reader.h"
+
+namespace aotrack::config {
+
+core::Result<SourceConfig> parse_source(const std::string& text) {
+  const std::size_t colon = text.find(':');
+  const std::string kind = colon == std::string::npos ? text : text.substr(0, colon);
+  const std::string where = colon == std::string::npos ? "" : text.substr(colon + 1);
+  SourceConfig s;
+  if (kind == "replay") {
+    s.kind = SourceKind::kReplay;
+  } else if (kind == "v4l2") {
+    s.kind = SourceKind::kV4l2;
+  } else if (kind == "aravis") {
+    s.kind = SourceKind::kAravis;
+  } else {
+    return core::Error{"source '" + text +
+                       "': expected replay:DIR, v4l2:/dev/videoN or aravis:NAME"};
+  }
+  if (where.empty()) return core::Error{"source '" + text + "': missing the part after ':'"};
+  s.location = where;
+  return s;
+}
+
+core::Result<double> parse_speed(const std::string& text) {
+  if (text == "realtime") return 1.0;
+  if (text == "max") return 0.0;
+  try {
+    std::size_t used = 0;
+    const double v = std::stod(text, &used);
+    if (used == text.size() && std::isfinite(v) && v > 0 && v <= 1000) return v;
+  } catch (const std::exception&) {
+  }
+  return core::Error{"speed '" + text + "': expected realtime, max or a factor in (0, 1000]"};
+}
+
+core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const std::string& name,
+                                               const std::filesystem::path& base_dir) {
+  AOTRACK_CFG_TRY(doc, parse_yaml_text(text, name));
+  YamlMap root(doc, name, "");
+  AOTRACK_CFG_CHECK(root.require_map());
+  DaemonConfig c;
+  c.file = name;
+
+  // cameras: [{id, file}]
+  const YAML::Node cams = root.get("cameras");
+  if (!cams || !cams.IsSequence() || cams.size() == 0) {
+    return yaml_error(name, cams ? cams : doc, "cameras", "expected a non-empty list of cameras");
+  }
+  for (std::size_t i = 0; i < cams.size(); ++i) {
+    YamlMap m(cams[i], name, "cameras[" + std::to_string(i) + "]");
+    AOTRACK_CFG_CHECK(m.require_map());
+    DaemonCamera cam;
+    AOTRACK_CFG_TRY(id, m.text("id"));
+    AOTRACK_CFG_TRY(file, m.text("file"));
+    AOTRACK_CFG_CHECK(m.finish());
+    cam.id = id;
+    cam.file = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
+                                                          : base_dir / file;
+    auto spec = load_camera_yaml(cam.file);
+    if (!spec) return yaml_error(name, m.get("file"), m.path("file"), spec.error().message);
+    cam.spec = *spec;
+    cam.spec.id = id;
+    for (const auto& other : c.cameras) {
+      if (other.id == id) return m.error("id", "duplicate camera id '" + id + "'");
+    }
+    c.cameras.push_back(std::move(cam));
+  }
+
+  AOTRACK_CFG_TRY(source, root.opt_text("source"));
+  if (source) {
+    auto s = parse_source(*source);
+    if (!s) return root.error("source", s.error().message);
+    c.source = *s;
+  }
+  AOTRACK_CFG_TRY(speed, root.opt_text("speed"));
+  if (speed) {
+    auto v = parse_speed(*speed);
+    if (!v) return root.error("speed", v.error().message);
+    if (!c.source) c.source = SourceConfig{};
+    c.source->speed = *v;
+  }
+
+  if (root.has("pipeline")) {
+    YamlMap p(root.get("pipeline"), name, "pipeline");
+    AOTRACK_CFG_CHECK(p.require_map());
+    core::PipelineConfig& pc = c.pipeline;
+    AOTRACK_CFG_TRY(threads, p.opt_integer("threads", 1, 256));
+    AOTRACK_CFG_TRY(in_flight, p.opt_integer("max_in_flight", 1, 64));
+    AOTRACK_CFG_TRY(queue, p.opt_integer("input_queue_capacity", 1, 1024));
+    AOTRACK_CFG_TRY(deadline, p.opt_number("deadline_ms", 1, 60000));
+    AOTRACK_CFG_TRY(slack, p.opt_number("degrade_slack_ms", 0, 60000));
+    AOTRACK_CFG_TRY(policy, p.opt_choice("drop_policy", {"drop_oldest", "drop_newest"}));
+    AOTRACK_CFG_CHECK(p.finish());
+    if (threads) pc.threads = static_cast<int>(*threads);
+    if (in_flight) pc.max_in_flight = static_cast<int>(*in_flight);
+    if (queue) pc.input_queue_capacity = static_cast<int>(*queue);
+    if (deadline) pc.deadline_ns = static_cast<std::int64_t>(*deadline * 1e6);
+    if (slack) pc.degrade_slack_ns = static_cast<std::int64_t>(*slack * 1e6);
+    if (policy) {
+      pc.drop_policy =
+          *policy == "drop_newest" ? core::DropPolicy::kDropNewest : core::DropPolicy::kDropOldest;
+    }
+    if (pc.degrade_slack_ns > pc.deadline_ns) {
+      return p.error("degrade_slack_ms", "must not exceed deadline_ms");
+    }
+  }
+
+  if (root.has("meta")) {
+    YamlMap m(root.get("meta"), name, "meta");
+    AOTRACK_CFG_CHECK(m.require_map());
+    AOTRACK_CFG_TRY(bind, m.opt_text("bind_address"));
+    AOTRACK_CFG_TRY(nmea, m.opt_integer("nmea_udp_port", 1, 65535));
+    AOTRACK_CFG_TRY(att, m.opt_integer("attitude_udp_port", 1, 65535));
+    AOTRACK_CFG_TRY(age, m.opt_number("max_age_s", 0.01, 60));
+    AOTRACK_CFG_CHECK(m.finish());
+    if (bind) c.meta.bind_address = *bind;
+    if (nmea) c.meta.nmea_port = static_cast<int>(*nmea);
+    if (att) c.meta.attitude_port = static_cast<int>(*att);
+    if (age) c.meta.max_age_s = *age;
+  }
+
+  AOTRACK_CFG_TRY(dtm, root.opt_text("dtm"));
+  if (dtm) {
+    c.dtm = std::filesystem::path(*dtm).is_absolute() ? std::filesystem::path(*dtm) : base_dir / *dtm;
+  }
+  if (root.has("lens_flare_filter")) {
+    AOTRACK_CFG_TRY(lff, root.boolean("lens_flare_filter"));
+    c.lens_flare_filter = lff;
+  }
+  if (root.has("differencing")) {
+    AOTRACK_CFG_TRY(d, root.boolean("differencing"));
+    c.differencing = d;
+  }
+
+  if (root.has("outputs")) {
+    YamlMap o(root.get("outputs"), name, "outputs");
+    AOTRACK_CFG_CHECK(o.require_map());
+    AOTRACK_CFG_TRY(tracks, o.opt_text("tracks_file"));
+    AOTRACK_CFG_TRY(udp, o.opt_text("tracks_udp"));
+    AOTRACK_CFG_TRY(preview, o.opt_text("preview_dir"));
+    AOTRACK_CFG_TRY(every, o.opt_integer("preview_every_n", 1, 100000));
+    AOTRACK_CFG_CHECK(o.finish());
+    if (tracks) c.outputs.tracks_file = *tracks;
+    if (udp) {
+      const std::size_t colon = udp->rfind(':');
+      if (colon == std::string::npos || colon == 0 || colon + 1 == udp->size()) {
+        return o.error("tracks_udp", "expected host:port, got '" + *udp + "'");
+      }
+      c.outputs.udp_address = *udp;
+    }
+    if (preview) c.outputs.preview_dir = *preview;
+    if (every) c.outputs.preview_every_n = static_cast<int>(*every);
+  }
+
+  if (root.has("status")) {
+    YamlMap s(root.get("status"), name, "status");
+    AOTRACK_CFG_CHECK(s.require_map());
+    if (s.has("enabled")) {
+      AOTRACK_CFG_TRY(en, s.boolean("enabled"));
+      c.status.enabled = en;
+    }
+    AOTRACK_CFG_TRY(bind, s.opt_text("bind_address"));
+    AOTRACK_CFG_TRY(port, s.opt_integer("port", 0, 65535));
+    AOTRACK_CFG_CHECK(s.finish());
+    if (bind) c.status.bind_address = *bind;
+    if (port) c.status.port = static_cast<int>(*port);
+  }
+  AOTRACK_CFG_TRY(level, root.opt_choice("log_level", {"trace", "debug", "info", "warn", "error"}));
+  if (level) c.log_level = *level;
+  AOTRACK_CFG_CHECK(root.finish());
+  if (const std::string e = c.pipeline.validate(); !e.empty()) {
+    return core::Error{name + ": pipeline: " + e};
+  }
+  return c;
+}
+
+core::Result<DaemonConfig> load_daemon_config(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return core::Error{file.string() + ": cannot open the configuration file"};
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_daemon_config(ss.str(), file.string(), file.parent_path());
+}
+
+std::string daemon_config_yaml(const DaemonConfig& c) {
+  YAML::Emitter e;
+  e << YAML::BeginMap;
+  e << YAML::Key << "cameras" << YAML::Value << YAML::BeginSeq;
+  for (const auto& cam : c.cameras) {
+    e << YAML::BeginMap << YAML::Key << "id" << YAML::Value << cam.id << YAML::Key << "file"
+      << YAML::Value << cam.file.string() << YAML::Key << "size" << YAML::Value << YAML::Flow
+      << YAML::BeginSeq << cam.spec.intrinsics.width << cam.spec.intrinsics.height
+      << YAML::EndSeq << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+  if (c.source) {
+    static constexpr const char* kKinds[] = {"replay", "v4l2", "aravis"};
+    e << YAML::Key << "source" << YAML::Value
+      << std::string(kKinds[static_cast<int>(c.source->kind)]) + ":" + c.source->location;
+    e << YAML::Key << "speed" << YAML::Value
+      << (c.source->speed == 0 ? std::string("max") : std::to_string(c.source->speed));
+  }
+  const auto& p = c.pipeline;
+  e << YAML::Key << "pipeline" << YAML::Value << YAML::BeginMap                        //
+    << YAML::Key << "threads" << YAML::Value << p.threads                              //
+    << YAML::Key << "max_in_flight" << YAML::Value << p.max_in_flight                  //
+    << YAML::Key << "input_queue_capacity" << YAML::Value << p.input_queue_capacity    //
+    << YAML::Key << "deadline_ms" << YAML::Value << p.deadline_ns / 1e6                //
+    << YAML::Key << "degrade_slack_ms" << YAML::Value << p.degrade_slack_ns / 1e6      //
+    << YAML::Key << "drop_policy" << YAML::Value
+    << (p.drop_policy == core::DropPolicy::kDropNewest ? "drop_newest" : "drop_oldest")
+    << YAML::EndMap;
+  e << YAML::Key << "meta" << YAML::Value << YAML::BeginMap                             //
+    << YAML::Key << "bind_address" << YAML::Value << c.meta.bind_address                //
+    << YAML::Key << "nmea_udp_port" << YAML::Value << c.meta.nmea_port                  //
+    << YAML::Key << "attitude_udp_port" << YAML::Value << c.meta.attitude_port          //
+    << YAML::Key << "max_age_s" << YAML::Value << c.meta.max_age_s << YAML::EndMap;
+  e << YAML::Key << "dtm" << YAML::Value << (c.dtm ? c.dtm->string() : std::string("none"));
+  e << YAML::Key << "lens_flare_filter" << YAML::Value << c.lens_flare_filter;
+  e << YAML::Key << "differencing" << YAML::Value << c.differencing;
+  e << YAML::Key << "outputs" << YAML::Value << YAML::BeginMap << YAML::Key << "tracks_file"
+    << YAML::Value << (c.outputs.tracks_file ? c.outputs.tracks_file->string() : "none")
+    << YAML::Key << "tracks_udp" << YAML::Value << c.outputs.udp_address.value_or("none")
+    << YAML::Key << "preview_dir" << YAML::Value
+    << (c.outputs.preview_dir ? c.outputs.preview_dir->string() : "none") << YAML::Key
+    << "preview_every_n" << YAML::Value << c.outputs.preview_every_n << YAML::EndMap;
+  e << YAML::Key << "status" << YAML::Value << YAML::BeginMap << YAML::Key << "enabled"
+    << YAML::Value << c.status.enabled << YAML::Key << "bind_address" << YAML::Value
+    << c.status.bind_address << YAML::Key << "port" << YAML::Value << c.status.port
+    << YAML::EndMap;
+  e << YAML::Key << "log_level" << YAML::Value << c.log_level;
+  e << YAML::EndMap;
+  return e.c_str();
+}
+
+}  // namespace aotrack::config
