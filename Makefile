@@ -6,7 +6,7 @@ BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps build demo test bench asan tsan format tidy clean
+.PHONY: all deps build demo test bench asan tsan fuzz format tidy clean
 
 all: build
 
@@ -42,6 +42,23 @@ tsan: deps
 	cmake --build build-tsan -j $(JOBS) --target aotrack_tsan_tests
 	cd build-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j $(JOBS) -L tsan
 
+# libFuzzer targets (fuzz/: CSV, YAML, ULog readers) in a clang tree, FUZZ_SECONDS each from the
+# seeds in fuzz/corpus (read-only); found inputs go to build-fuzz/fuzz-corpus, crashes to
+# build-fuzz/fuzz-artifacts. Fails on the first crash, leak, sanitizer report or timeout.
+FUZZ_SECONDS ?= 25
+FUZZ_TARGETS ?= csv yaml ulog
+fuzz: deps
+	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+	  -DAOTRACK_FUZZ=ON -DAOTRACK_BUILD_TESTS=OFF -DAOTRACK_BUILD_BENCH=OFF
+	cmake --build build-fuzz -j $(JOBS) --target $(addprefix fuzz_,$(FUZZ_TARGETS))
+	mkdir -p build-fuzz/fuzz-artifacts
+	for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/fuzz-corpus/$$t && \
+	  ./build-fuzz/fuzz/fuzz_$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	    -print_final_stats=1 -artifact_prefix=build-fuzz/fuzz-artifacts/$$t- \
+	    build-fuzz/fuzz-corpus/$$t fuzz/corpus/$$t || exit 1; \
+	done
+
 format:
 	git ls-files '*.cpp' '*.h' | xargs clang-format -i
 
@@ -49,4 +66,4 @@ tidy: build
 	git ls-files '*.cpp' | grep -v '^tests/' | xargs clang-tidy -p $(BUILD_DIR) --quiet
 
 clean:
-	rm -rf $(BUILD_DIR) build-asan build-tsan build-tsan-deps
+	rm -rf $(BUILD_DIR) build-asan build-tsan build-fuzz build-tsan-deps

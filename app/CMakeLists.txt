@@ -5,14 +5,17 @@ add_library(aotrack_app_commands
   demo_command.cpp
   flare_json.cpp
   flare_command.cpp
+  eval_flare_command.cpp
   sim_command.cpp
   import_command.cpp
   info_command.cpp
   horizon_command.cpp
   skymask_command.cpp
+  eval_command.cpp
+  detect_command.cpp
 )
 target_link_libraries(aotrack_app_commands
-  PUBLIC aotrack_core aotrack_config aotrack_flare aotrack_sim aotrack_capture aotrack_terrain CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC aotrack_core aotrack_config aotrack_flare aotrack_sim aotrack_capture aotrack_terrain aotrack_eval aotrack_detectors CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE aotrack_warnings)
 
 # The daemon's service plumbing: metrics text, HTTP status, systemd notify.
@@ -25,5 +28,15 @@ target_link_libraries(aotrack_app_service
   PUBLIC aotrack_core nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::SYSTEMD
   PRIVATE aotrack_warnings)
 
+# The daemon: `aotrack run`.
+add_library(aotrack_app_daemon
+  run_command.cpp
+  track_outputs.cpp
+)
+target_link_libraries(aotrack_app_daemon
+  PUBLIC aotrack_app_service aotrack_eval aotrack_capture aotrack_config aotrack_tracking
+         CLI11::CLI11 spdlog::spdlog
+  PRIVATE aotrack_warnings)
+
 add_executable(aotrack main.cpp)
-target_link_libraries(aotrack PRIVATE aotrack_app_commands aotrack_warnings)
+target_link_libraries(aotrack PRIVATE aotrack_app_commands aotrack_app_daemon aotrack_warnings)

@@ -20,5 +20,14 @@ int usage_error(const std::string& command, const std::string& message);
 
 CommandAction add_sun_command(CLI::App& app);
 CommandAction add_demo_command(CLI::App& app);
+CommandAction add_flare_command(CLI::App& app);
+CommandAction add_detect_command(CLI::App& app);
+CommandAction add_sim_command(CLI::App& app);
+CommandAction add_import_command(CLI::App& app);
+CommandAction add_info_command(CLI::App& app);
+CommandAction add_horizon_command(CLI::App& app);
+CommandAction add_skymask_command(CLI::App& app);
+CommandAction add_eval_command(CLI::App& app);
+CommandAction add_run_command(CLI::App& app);
 
 }  // namespace aotrack::app

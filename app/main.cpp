@@ -29,6 +29,15 @@ int main(int argc, char** argv) {
   };
   add(&add_sun_command);
   add(&add_demo_command);
+  add(&add_flare_command);
+  add(&add_detect_command);
+  add(&add_sim_command);
+  add(&add_import_command);
+  add(&add_info_command);
+  add(&add_horizon_command);
+  add(&add_skymask_command);
+  add(&add_eval_command);
+  add(&add_run_command);
 
   try {
     app.parse(argc, argv);

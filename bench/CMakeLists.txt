@@ -7,3 +7,14 @@ function(aotrack_add_bench name)
 endfunction()
 
 aotrack_add_bench(bench_sun_position SOURCES sun_position_bench.cpp LIBS aotrack_flare)
+aotrack_add_bench(bench_flare SOURCES flare_bench.cpp LIBS aotrack_flare opencv_imgcodecs)
+target_compile_definitions(bench_flare PRIVATE
+  AOTRACK_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+aotrack_add_bench(bench_terrain SOURCES terrain_bench.cpp LIBS aotrack_terrain)
+target_compile_definitions(bench_terrain PRIVATE
+  AOTRACK_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+aotrack_add_bench(bench_detectors SOURCES detectors_bench.cpp LIBS aotrack_detectors)
+target_include_directories(bench_detectors PRIVATE ${PROJECT_SOURCE_DIR})
+aotrack_add_bench(bench_sim_render SOURCES sim_render_bench.cpp LIBS aotrack_sim aotrack_terrain)
+target_compile_definitions(bench_sim_render PRIVATE
+  AOTRACK_BENCH_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

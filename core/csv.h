@@ -8,6 +8,7 @@
 // number so errors can name it. Not thread-safe; one reader per thread.
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -67,8 +68,9 @@ class CsvHeader {
   int line_ = 0;
 };
 
-// Writes rows with '\n' endings; quotes fields that contain ',', '"' or newlines. Numbers use the
-// shortest text that reads back to the same double (std::to_chars), so files round-trip exactly.
+// Writes rows with '\n' endings; quotes fields that contain ',', '"', '#' or newlines. Numbers use
+// the shortest text that reads back to the same double (std::to_chars), optionally after
+// rounding to a fixed number of decimals (the sequence files use a resolution per column).
 class CsvWriter {
  public:
   static Result<CsvWriter> create(const std::filesystem::path& file);
@@ -77,13 +79,19 @@ class CsvWriter {
   ~CsvWriter();
 
   void field(std::string_view text);
-  void field(double v);  // NaN/inf are written as an empty field
+  void field(double v);  // shortest round-trip text; NaN/inf are written as an empty field
+  // Rounded to `decimals` places (0..15), then the shortest text of the rounded value
+  // (0.6 stays "0.6", -0 becomes "0").
+  void field(double v, int decimals);
   void field(std::int64_t v);
   void field(int v) { field(static_cast<std::int64_t>(v)); }
   void empty_field() { field(std::string_view{}); }
   template <typename T>
   void optional_field(const std::optional<T>& v) {
-    if (v) field(*v); else empty_field();
+    if (v)
+      field(*v);
+    else
+      empty_field();
   }
   void end_row();
   // Flushes and closes; reports a write error (disk full) with the file name.
@@ -100,5 +108,7 @@ class CsvWriter {
 
 // The shortest round-trip text of a double (no exponent for ordinary magnitudes).
 std::string format_csv_double(double v);
+// v rounded to `decimals` places, as text ("" for NaN/inf).
+std::string format_csv_double(double v, int decimals);
 
 }  // namespace aotrack::core

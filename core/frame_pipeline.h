@@ -56,6 +56,7 @@ struct PipelineStages {
   // In frame order, one frame at a time (stateful: temporal verification, previous frame).
   std::function<void(Frame&)> flare;
   // Concurrently with each other on the same frame: must write disjoint parts of the payload.
+  // Each is called in frame order, one frame at a time.
   std::function<void(Frame&)> detect_morph;
   std::function<void(Frame&)> detect_diff;  // skipped when the frame is degraded
   std::function<void(Frame&)> fuse;          // concurrently on different frames
@@ -304,12 +305,14 @@ class FramePipeline {
         enqueue_for(Stage::kDiff);
         return f;
       });
-      morph_ = std::make_unique<function_node<Ptr, Ptr>>(g, unlimited, [this](Ptr f) {
+      // Each detector keeps per-camera scratch: one frame at a time per detector, while the two
+      // detectors (and other stages) overlap.
+      morph_ = std::make_unique<function_node<Ptr, Ptr>>(g, serial, [this](Ptr f) {
         sc(Stage::kMorph).waiting.fetch_sub(1, std::memory_order_relaxed);
         do_morph(*f);
         return f;
       });
-      diff_ = std::make_unique<function_node<Ptr, Ptr>>(g, unlimited, [this](Ptr f) {
+      diff_ = std::make_unique<function_node<Ptr, Ptr>>(g, serial, [this](Ptr f) {
         sc(Stage::kDiff).waiting.fetch_sub(1, std::memory_order_relaxed);
         do_diff(*f);
         return f;

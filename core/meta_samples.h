@@ -27,7 +27,7 @@ constexpr FixType kFixRtkFixed = 6;
 // One GPS sample. position.alt_m is relative to the source's declared AltitudeReference.
 struct NavSample {
   UtcNs utc_ns = 0;
-  Geodetic position;                     // lat, lon [rad], alt [m]
+  Geodetic position;                           // lat, lon [rad], alt [m]
   std::optional<Eigen::Vector3d> vel_ned_mps;  // north, east, down [m/s]
   std::optional<FixType> fix;
 };
@@ -50,6 +50,7 @@ struct FrameTimestamp {
   std::int64_t frame_index = 0;  // >= 0, strictly increasing within a camera
   UtcNs utc_ns = 0;              // mid-exposure
   std::string file;              // image file relative to the frames folder; empty = from pattern
+  int line = 0;                  // its line in timestamps.csv; 0 when not read from a file
 };
 
 }  // namespace aotrack::core

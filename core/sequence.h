@@ -42,10 +42,10 @@ struct FramesSpec {
 // One camera: model, mount and (in a sequence) its frames. A standalone camera file
 // (config/cameras/*.yaml) has no frames.
 struct CameraSpec {
-  std::string id;               // [A-Za-z0-9_-]+, unique in a sequence
-  std::string description;      // free text, e.g. "nose pod left, 8 MP, 16 mm"
-  Intrinsics intrinsics;        // resolution, fx fy cx cy [px], distortion (OpenCV 5-term)
-  EulerZYX mount;               // camera mount relative to body [rad]; see R_CB_from_mount()
+  std::string id;           // [A-Za-z0-9_-]+, unique in a sequence
+  std::string description;  // free text, e.g. "nose pod left, 8 MP, 16 mm"
+  Intrinsics intrinsics;    // resolution, fx fy cx cy [px], distortion (OpenCV 5-term)
+  EulerZYX mount;           // camera mount relative to body [rad]; see R_CB_from_mount()
   std::optional<FramesSpec> frames;
   // The camera file this came from when sequence.yaml referenced one (informational; savers
   // write the camera inline so a sequence is self-contained).
@@ -58,7 +58,7 @@ struct CameraSpec {
 struct NavSourceSpec {
   std::filesystem::path file = "nav.csv";
   AltitudeReference altitude_reference = AltitudeReference::kEllipsoid;
-  double max_gap_s = 2.0;  // a frame between two samples farther apart than this has no nav
+  double max_gap_s = 2.0;   // a frame between two samples farther apart than this has no nav
   std::string description;  // free text, e.g. "Garmin G1000 GPS, 1 Hz"
 };
 
@@ -87,8 +87,8 @@ struct TruthSpec {
 struct SequenceDescription {
   int format_version = kSequenceFormatVersion;
   std::string name;
-  std::string description;  // free text
-  UtcNs start_utc = 0;      // nominal start of the recording
+  std::string description;          // free text
+  UtcNs start_utc = 0;              // nominal start of the recording
   std::vector<CameraSpec> cameras;  // may be empty (a meta-only sequence, e.g. an imported log)
   std::optional<NavSourceSpec> nav;
   std::optional<AttitudeSourceSpec> attitude;
@@ -113,7 +113,8 @@ bool valid_frame_pattern(const std::string& pattern);
 bool valid_camera_id(const std::string& id);
 
 // dir / p when p is relative, p itself when absolute.
-std::filesystem::path resolve_path(const std::filesystem::path& dir, const std::filesystem::path& p);
+std::filesystem::path resolve_path(const std::filesystem::path& dir,
+                                   const std::filesystem::path& p);
 
 const char* to_string(AltitudeReference r);  // "ellipsoid" | "msl"
 const char* to_string(FramesKind k);         // "images" | "video"

@@ -36,18 +36,18 @@ struct FlareTruthRow {
   std::int64_t frame_index = 0;
   std::string camera;
   UtcNs utc_ns = 0;
-  double alpha_true_rad = 0.0;      // [0, pi): the flare line of the true sun direction
-  double sun_off_axis_rad = 0.0;    // angle between the optical axis and the sun
-  bool sun_in_image = false;        // the sun's image point lies inside the image
+  double alpha_true_rad = 0.0;            // [0, pi): the flare line of the true sun direction
+  double sun_off_axis_rad = 0.0;          // angle between the optical axis and the sun
+  bool sun_in_image = false;              // the sun's image point lies inside the image
   std::optional<Eigen::Vector2d> sun_px;  // the sun's image point (may be outside); none behind
-  int ghost_count = 0;              // rows of this frame and camera in flare_ghosts.csv
+  int ghost_count = 0;                    // rows of this frame and camera in flare_ghosts.csv
 };
 
 // truth/flare_ghosts.csv: one row per ghost per frame and camera.
 struct FlareGhostTruthRow {
   std::int64_t frame_index = 0;
   std::string camera;
-  int ghost = 0;                 // index of the ghost in the lens model
+  int ghost = 0;  // index of the ghost in the lens model
   Eigen::Vector2d centre_px{0, 0};
   double radius_px = 0.0;
   std::optional<double> magnification;  // m_k: centre = c + m_k (s - c) before decentring
@@ -60,10 +60,10 @@ struct VisibilityTruthRow {
   std::string camera;
   UtcNs utc_ns = 0;
   std::string intruder_id;
-  Eigen::Vector2d pixel{0, 0};  // true projected centre (meaningless when behind the camera)
-  bool in_view = false;         // in front of the camera and inside the image
-  double range_m = 0.0;         // slant range from the ownship
-  std::optional<bool> occluded;      // hidden behind terrain or cloud
+  Eigen::Vector2d pixel{0, 0};        // true projected centre (meaningless when behind the camera)
+  bool in_view = false;               // in front of the camera and inside the image
+  double range_m = 0.0;               // slant range from the ownship
+  std::optional<bool> occluded;       // hidden behind terrain or cloud
   std::optional<double> wingspan_px;  // apparent wingspan in the image
 };
 

@@ -1,3 +1,7 @@
 aotrack_add_test(app_sun_cli_test SOURCES sun_cli_test.cpp LIBS nlohmann_json::nlohmann_json)
 add_dependencies(app_sun_cli_test aotrack)
 aotrack_add_test(app_service_test SOURCES service_test.cpp LIBS aotrack_app_service)
+aotrack_add_test(app_import_info_cli_test SOURCES import_info_cli_test.cpp LIBS)
+add_dependencies(app_import_info_cli_test aotrack)
+aotrack_add_test(app_flare_cli_test SOURCES flare_cli_test.cpp LIBS nlohmann_json::nlohmann_json aotrack_flare opencv_imgcodecs)
+add_dependencies(app_flare_cli_test aotrack)

@@ -1,3 +1,8 @@
 aotrack_add_test(flare_sun_position_test SOURCES sun_position_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_spa_crosscheck_test SOURCES spa_crosscheck_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_sun_in_camera_test SOURCES sun_in_camera_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_detector_test SOURCES flare_detector_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_verifier_test SOURCES flare_verifier_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_window_test SOURCES flare_window_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_line_fit_test SOURCES line_fit_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_config_test SOURCES flare_config_test.cpp LIBS aotrack_flare)

@@ -1,0 +1,45 @@
+#include "app/flare_json.h"
+
+#include <map>
+#include <string>
+
+#include "core/angles.h"
+
+namespace aotrack::app {
+
+nlohmann::json flare_result_json(const flare::FlareResult& r) {
+  nlohmann::json j;
+  j["alpha_deg"] = core::rad2deg(r.alpha_rad);
+  j["alpha_initial_deg"] = core::rad2deg(r.alpha_initial_rad);
+  j["method"] = std::string(flare::method_name(r.method));
+  j["converged"] = r.converged;
+  j["iterations"] = r.iterations;
+  j["window_width_px"] = r.window_width_px;
+  j["principal_point"] = {r.principal_point_px.x(), r.principal_point_px.y()};
+  j["sun_px"] = r.sun_px ? nlohmann::json{r.sun_px->x(), r.sun_px->y()} : nlohmann::json();
+  nlohmann::json flares = nlohmann::json::array();
+  for (const auto& f : r.flares) {
+    flares.push_back({{"x", f.centre_px.x()},
+                      {"y", f.centre_px.y()},
+                      {"radius", f.radius_px},
+                      {"m", f.m},
+                      {"confidence", f.confidence},
+                      {"track_id", f.track_id},
+                      {"frames_seen", f.frames_seen}});
+  }
+  j["flares"] = flares;
+  int accepted = 0;
+  std::map<std::string, int> rejected;
+  for (const auto& c : r.candidates) {
+    if (c.reject == flare::RejectReason::kNone) {
+      ++accepted;
+    } else {
+      ++rejected[std::string(flare::reject_name(c.reject))];
+    }
+  }
+  j["candidates"] = {{"accepted", accepted}, {"rejected", rejected}};
+  j["time_ms"] = r.time_ms;
+  return j;
+}
+
+}  // namespace aotrack::app

@@ -1,0 +1,34 @@
+// `aotrack info DIR`: validates and summarises a sequence; every problem with file and line.
+#include <iostream>
+#include <memory>
+
+#include "app/command.h"
+#include "capture/sequence_check.h"
+
+namespace aotrack::app {
+
+CommandAction add_info_command(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "info",
+      "Validate and summarise a sequence: cameras, frame counts, durations, rates, gaps, "
+      "meta coverage at frame time, truth present, and every problem with file and line");
+  auto dir = std::make_shared<std::string>();
+  auto opt = std::make_shared<capture::CheckOptions>();
+  cmd->add_option("dir", *dir, "Sequence directory (holding sequence.yaml), or the sequence.yaml")
+      ->required()
+      ->check(CLI::ExistingPath);
+  cmd->add_flag("--decode-all", opt->decode_all_frames,
+                "Decode every frame (slow); by default only the first of each camera");
+  cmd->add_option("--max-listed", opt->max_listed_per_file,
+                  "Problems listed per file before a summary line")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  return [dir, opt]() {
+    const capture::SequenceCheck c = capture::check_sequence(*dir, *opt);
+    std::cout << capture::format_sequence_check(c);
+    // Exit 1 when the sequence has errors, so scripts can gate on it.
+    return c.error_count() > 0 ? kExitFailure : kExitOk;
+  };
+}
+
+}  // namespace aotrack::app

@@ -1,0 +1,171 @@
+// Both detectors on one 8 MP frame (3296 x 2472, the paper's cameras): the morphological sky
+// detector, the differencing detector (with and without the image refinement of the IMU
+// registration), both together, and the strip-parallel top-hat against cv::morphologyEx.
+// The scene: sky with cumulus over the upper 55 %, textured terrain below, six intruders, a
+// small camera rotation between the frames and an IMU error on top (tests/detectors/).
+//
+// CPU time is the process's (all threads: MeasureProcessCPUTime); wall time is reported too.
+// Arguments: the TBB arena size (1 or 2 threads). Run:
+//   build/bin/bench_detectors --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <memory>
+#include <opencv2/imgproc.hpp>
+
+#include "detectors/differencing_detector.h"
+#include "detectors/morphological_detector.h"
+#include "detectors/strip_morphology.h"
+#include "tests/detectors/rotating_scene.h"
+
+namespace {
+
+using namespace aotrack;
+
+struct Frames {
+  core::CameraModel camera;
+  cv::Mat previous;
+  cv::Mat current;
+  cv::Mat sky;  // of the current frame
+  Eigen::Matrix3d R_imu;
+};
+
+const Frames& frames() {
+  static const Frames f = [] {
+    test::SceneSpec s;
+    s.width = 3296;
+    s.height = 2472;
+    s.clouds = true;
+    s.terrain = true;
+    s.horizon_row = 0.55;
+    s.seed = 3;
+    const test::RotatingScene scene(s, 120);
+    const Eigen::Matrix3d R = test::small_rotation(0.004, -0.006, 0.003);
+    cv::Mat a, b, sa, sb;
+    scene.view(Eigen::Matrix3d::Identity(), 0.0, a, sa);
+    scene.view(R, 1.0, b, sb);
+    const Eigen::Matrix3d H = detectors::infinite_homography(scene.camera, R);
+    for (int i = 0; i < 6; ++i) {
+      const cv::Point2d c(300.0 + 500 * i, i % 2 == 0 ? 500.0 : 1800.0);
+      const Eigen::Vector2d q = detectors::apply_homography(H.inverse(), {c.x - 8, c.y});
+      test::draw_aircraft(b, c, 6.0, b.at<float>(static_cast<int>(c.y), static_cast<int>(c.x)) - 40);
+      test::draw_aircraft(a, {q.x(), q.y()}, 6.0,
+                          a.at<float>(static_cast<int>(q.y()), static_cast<int>(q.x())) - 40);
+    }
+    Frames out;
+    out.camera = scene.camera;
+    out.previous = test::finish_frame(a, 2.0, 1);
+    out.current = test::finish_frame(b, 2.0, 2);
+    out.sky = sb;
+    out.R_imu = test::small_rotation(0.0012, 0.0015, 0.0004) * R;
+    return out;
+  }();
+  return f;
+}
+
+void BM_Morphological(benchmark::State& state) {
+  const Frames& f = frames();
+  const bool sky_only = state.range(1) != 0;
+  const detectors::MorphologicalDetector det{detectors::MorphologicalParams{}};
+  detectors::MorphologicalState st;
+  std::vector<core::Detection> out;
+  oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    arena.execute([&] {
+      auto r = det.detect(f.current, sky_only ? f.sky : cv::Mat(), cv::Mat(), f.camera, st, out);
+      benchmark::DoNotOptimize(r);
+    });
+  }
+  state.counters["detections"] = static_cast<double>(out.size());
+}
+BENCHMARK(BM_Morphological)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "sky_mask"})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_Differencing(benchmark::State& state) {
+  const Frames& f = frames();
+  detectors::DifferencingParams p;
+  if (state.range(1) == 0) p.registration.method = detectors::RefineMethod::kNone;
+  const detectors::DifferencingDetector det{p};
+  detectors::DifferencingState st;
+  std::vector<core::Detection> out;
+  oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
+  // No frame ids: the pyramids of both frames are built every call (in a stream the previous
+  // frame's comes from the cache, which saves one pyramid, ~1-2 ms).
+  for (auto _ : state) {
+    arena.execute([&] {
+      const detectors::DiffFrame prev{f.previous, cv::Mat(), cv::Mat(), -1};
+      const detectors::DiffFrame cur{f.current, cv::Mat(), f.sky, -1};
+      auto r = det.detect(cur, prev, f.camera, f.R_imu, st, out);
+      benchmark::DoNotOptimize(r);
+    });
+  }
+  state.counters["detections"] = static_cast<double>(out.size());
+}
+BENCHMARK(BM_Differencing)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "refine"})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+void BM_BothDetectors(benchmark::State& state) {
+  const Frames& f = frames();
+  const detectors::MorphologicalDetector morph{detectors::MorphologicalParams{}};
+  const detectors::DifferencingDetector diff{detectors::DifferencingParams{}};
+  detectors::MorphologicalState ms;
+  detectors::DifferencingState ds;
+  std::vector<core::Detection> a;
+  std::vector<core::Detection> b;
+  oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
+  for (auto _ : state) {
+    arena.execute([&] {
+      auto r1 = morph.detect(f.current, f.sky, cv::Mat(), f.camera, ms, a);
+      const detectors::DiffFrame prev{f.previous, cv::Mat(), cv::Mat(), -1};
+      const detectors::DiffFrame cur{f.current, cv::Mat(), f.sky, -1};
+      auto r2 = diff.detect(cur, prev, f.camera, f.R_imu, ds, b);
+      benchmark::DoNotOptimize(r1);
+      benchmark::DoNotOptimize(r2);
+    });
+  }
+  state.counters["detections"] = static_cast<double>(a.size() + b.size());
+}
+BENCHMARK(BM_BothDetectors)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The black top-hat (15 x 15 rectangle) over the whole frame: OpenCV's serial call against the
+// strip-parallel one (bit-identical; tests/detectors/strip_morphology_test.cpp).
+void BM_BlackTopHat(benchmark::State& state) {
+  const Frames& f = frames();
+  const cv::Mat k = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 15));
+  detectors::StripMorphology sm;
+  cv::Mat out;
+  oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
+  const bool strips = state.range(1) != 0;
+  for (auto _ : state) {
+    arena.execute([&] {
+      if (strips) {
+        sm.apply(f.current, out, cv::MORPH_BLACKHAT, k, 19);
+      } else {
+        cv::morphologyEx(f.current, out, cv::MORPH_BLACKHAT, k);
+      }
+    });
+    benchmark::DoNotOptimize(out.data);
+  }
+}
+BENCHMARK(BM_BlackTopHat)
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "strips"})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+}  // namespace

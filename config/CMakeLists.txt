@@ -1,0 +1,9 @@
+# config: typed configuration from YAML (sequence.yaml, camera files), validated with errors naming file, line and key.
+add_library(aotrack_config
+  yaml_reader.cpp
+  camera_yaml.cpp
+  sequence_yaml.cpp
+  sequence_loader.cpp
+  daemon_config.cpp
+)
+target_link_libraries(aotrack_config PUBLIC aotrack_core yaml-cpp PRIVATE aotrack_warnings)

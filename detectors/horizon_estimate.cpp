@@ -1,0 +1,122 @@
+#include "detectors/horizon_estimate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+namespace aotrack::detectors {
+
+HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margin_px,
+                                  double min_step_dn) {
+  HorizonEstimate out;
+  const int f = std::max(1, image.cols / 300);
+  cv::Mat small;
+  cv::resize(image, small, cv::Size(image.cols / f, image.rows / f), 0, 0, cv::INTER_AREA);
+  cv::Mat s32;
+  small.convertTo(s32, CV_32F);
+  cv::GaussianBlur(s32, s32, cv::Size(3, 3), 0);
+  cv::Mat lap;
+  cv::Laplacian(s32, lap, CV_32F);
+  lap = cv::abs(lap);
+  cv::blur(lap, lap, cv::Size(5, 5));
+  const cv::Mat F = s32 - 2.0 * lap;
+  const int h = F.rows;
+  const int w = F.cols;
+  std::vector<double> xs;
+  std::vector<double> ys;
+  std::vector<double> col_row(static_cast<std::size_t>(w), -1.0);
+  std::vector<double> cum(static_cast<std::size_t>(h + 1));
+  for (int x = 0; x < w; ++x) {
+    cum[0] = 0;
+    for (int y = 0; y < h; ++y) cum[static_cast<std::size_t>(y + 1)] = cum[static_cast<std::size_t>(y)] + F.at<float>(y, x);
+    double best = -1e9;
+    int best_k = -1;
+    for (int k = h / 20; k < h - h / 20; ++k) {
+      const double above = cum[static_cast<std::size_t>(k)] / k;
+      const double below = (cum[static_cast<std::size_t>(h)] - cum[static_cast<std::size_t>(k)]) / (h - k);
+      if (above - below > best) {
+        best = above - below;
+        best_k = k;
+      }
+    }
+    if (best >= min_step_dn) {
+      xs.push_back(x);
+      ys.push_back(best_k);
+      col_row[static_cast<std::size_t>(x)] = best_k;
+    }
+  }
+  out.columns_used = static_cast<int>(xs.size());
+  mask.create(image.size(), CV_8UC1);
+  if (xs.size() < static_cast<std::size_t>(w) / 3) {
+    mask.setTo(255);
+    out.method = "none (no horizon found: all sky)";
+    out.sky_fraction = 1.0;
+    return out;
+  }
+  // Robust line fit.
+  std::vector<char> use(xs.size(), 1);
+  double a = 0.0;
+  double b = 0.0;
+  double sigma = 0.0;
+  for (int round = 0; round < 4; ++round) {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (!use[i]) continue;
+      n += 1;
+      sx += xs[i];
+      sy += ys[i];
+      sxx += xs[i] * xs[i];
+      sxy += xs[i] * ys[i];
+    }
+    const double det = n * sxx - sx * sx;
+    if (n < 3 || std::abs(det) < 1e-9) break;
+    a = (n * sxy - sx * sy) / det;
+    b = (sy - a * sx) / n;
+    std::vector<double> res;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      if (use[i]) res.push_back(std::abs(ys[i] - (a * xs[i] + b)));
+    }
+    std::nth_element(res.begin(), res.begin() + static_cast<long>(res.size() / 2), res.end());
+    sigma = 1.4826 * res[res.size() / 2];
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      use[i] = std::abs(ys[i] - (a * xs[i] + b)) <= std::max(2.5 * sigma, 1.0);
+    }
+  }
+  std::vector<double> row(static_cast<std::size_t>(w));
+  const bool line = sigma <= 2.0;
+  if (line) {
+    for (int x = 0; x < w; ++x) row[static_cast<std::size_t>(x)] = a * x + b;
+    out.method = "line";
+  } else {
+    // Per column, gaps filled from the line, then a median over 9 columns.
+    std::vector<double> raw(static_cast<std::size_t>(w));
+    for (int x = 0; x < w; ++x) {
+      const double r = col_row[static_cast<std::size_t>(x)];
+      raw[static_cast<std::size_t>(x)] = r >= 0 ? r : a * x + b;
+    }
+    for (int x = 0; x < w; ++x) {
+      std::vector<double> win;
+      for (int k = std::max(0, x - 4); k <= std::min(w - 1, x + 4); ++k) win.push_back(raw[static_cast<std::size_t>(k)]);
+      std::nth_element(win.begin(), win.begin() + static_cast<long>(win.size() / 2), win.end());
+      row[static_cast<std::size_t>(x)] = win[win.size() / 2];
+    }
+    out.method = "columns";
+  }
+  out.slope = a;
+  out.row_at_centre = (a * (w / 2.0) + b + 0.5) * f - 0.5;
+  long sky = 0;
+  for (int y = 0; y < image.rows; ++y) {
+    std::uint8_t* m = mask.ptr<std::uint8_t>(y);
+    for (int x = 0; x < image.cols; ++x) {
+      const int sx = std::min(w - 1, x / f);
+      const double hr = (row[static_cast<std::size_t>(sx)] + 0.5) * f - 0.5;
+      m[x] = y < hr - margin_px ? 255 : 0;
+      sky += m[x] != 0;
+    }
+  }
+  out.sky_fraction = static_cast<double>(sky) / static_cast<double>(image.total());
+  return out;
+}
+
+}  // namespace aotrack::detectors

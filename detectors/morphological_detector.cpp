@@ -1,0 +1,144 @@
+#include "detectors/morphological_detector.h"
+
+#include <algorithm>
+
+namespace aotrack::detectors {
+namespace {
+
+int strip_count(int configured, int rows) {
+  return configured > 0 ? configured : std::max(1, rows / 128);
+}
+
+// The full-width band of rows within `margin` of a row that holds both zero and non-zero
+// pixels, or of a change between an all-zero and an all-non-zero row; empty when none.
+cv::Rect mixed_rows(const cv::Mat& mask, int margin) {
+  int first = -1;
+  int last = -1;
+  int prev_kind = -1;  // 0 all zero, 1 all set, 2 mixed
+  for (int y = 0; y < mask.rows; ++y) {
+    const std::uint8_t* r = mask.ptr<std::uint8_t>(y);
+    std::uint8_t any = 0;
+    std::uint8_t all = 0xFF;
+    for (int x = 0; x < mask.cols; ++x) {
+      any |= r[x];
+      all &= r[x];
+    }
+    const int kind = all != 0 ? 1 : (any != 0 ? 2 : 0);
+    if (kind == 2 || (prev_kind >= 0 && kind != prev_kind)) {
+      if (first < 0) first = y - (kind == 2 ? 0 : 1);
+      last = y;
+    }
+    prev_kind = kind;
+  }
+  if (first < 0) return {};
+  const int y0 = std::max(0, first - margin);
+  const int y1 = std::min(mask.rows, last + margin + 1);
+  return {0, y0, mask.cols, y1 - y0};
+}
+
+}  // namespace
+
+MorphologicalDetector::MorphologicalDetector(const MorphologicalParams& params)
+    : params_(params),
+      close_kernel_(make_structuring_element(params.close_element)),
+      open_kernel_(make_structuring_element(params.open_element)) {
+  if (params.sky_margin_px > 0) {
+    const int s = 2 * params.sky_margin_px + 1;
+    margin_kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(s, s));
+  }
+}
+
+core::Result<MorphologicalReport> MorphologicalDetector::detect(
+    const cv::Mat& image, const cv::Mat& sky_mask, const cv::Mat& flare_mask,
+    const core::CameraModel& camera, MorphologicalState& st,
+    std::vector<core::Detection>& out) const {
+  out.clear();
+  for (const std::string& e : {check_frame(image, camera, "morphological detector: image"),
+                               check_mask(sky_mask, image, "morphological detector: sky mask"),
+                               check_mask(flare_mask, image, "morphological detector: flare mask")}) {
+    if (!e.empty()) return core::Error{e};
+  }
+  MorphologicalReport report;
+
+  // Searched pixels: sky, shrunk by the margin, minus the flare mask.
+  if (sky_mask.empty()) {
+    st.valid.create(image.size(), CV_8UC1);
+    st.valid.setTo(255);
+  } else {
+    cv::compare(sky_mask, 0, st.scratch, cv::CMP_NE);
+    st.scratch.copyTo(st.valid);
+    if (!margin_kernel_.empty()) {
+      // Only rows near a sky / non-sky boundary change under the erosion (whole-sky rows stay
+      // sky: the frame's edge does not erode); erode that band, reading around it.
+      const cv::Rect band = mixed_rows(st.scratch, params_.sky_margin_px);
+      if (!band.empty()) {
+        st.morph.apply(st.scratch, st.valid, cv::MORPH_ERODE, margin_kernel_,
+                       strip_count(params_.strips, band.height), band);
+      }
+    }
+  }
+  if (!flare_mask.empty()) st.valid.setTo(0, flare_mask);
+  // The frame's edge: the element is cut off there, so edge-cut structures look small.
+  const int bx = std::min(image.cols, std::max(close_kernel_.cols, open_kernel_.cols) / 2);
+  const int by = std::min(image.rows, std::max(close_kernel_.rows, open_kernel_.rows) / 2);
+  st.valid.colRange(0, bx).setTo(0);
+  st.valid.colRange(image.cols - bx, image.cols).setTo(0);
+  st.valid.rowRange(0, by).setTo(0);
+  st.valid.rowRange(image.rows - by, image.rows).setTo(0);
+  const cv::Rect region = nonzero_rows(st.valid);
+  report.searched = region;
+  report.sky_fraction =
+      region.empty() ? 0.0 : cv::countNonZero(st.valid(region)) / static_cast<double>(image.total());
+
+  st.blobs.begin(image.size());
+  if (!region.empty()) {
+    const int strips = strip_count(params_.strips, region.height);
+    if (params_.detect_dark) {
+      st.morph.apply(image, st.black, cv::MORPH_BLACKHAT, close_kernel_, strips, region);
+      cv::Mat b = st.black(region);
+      cv::bitwise_and(b, st.valid(region), b);
+      st.noise_black.estimate(st.black, st.valid, cv::Mat(), region, params_.noise,
+                              NoiseModel::kUpperTail);
+      st.blobs.add(st.black, cv::Mat(), st.noise_black, params_.blobs, core::Polarity::kDark);
+      report.dark = st.blobs.counts();
+    }
+    if (params_.detect_bright) {
+      st.morph.apply(image, st.white, cv::MORPH_TOPHAT, open_kernel_, strips, region);
+      cv::Mat w = st.white(region);
+      cv::bitwise_and(w, st.valid(region), w);
+      st.noise_white.estimate(st.white, st.valid, cv::Mat(), region, params_.noise,
+                              NoiseModel::kUpperTail);
+      const BlobCounts before = st.blobs.counts();
+      st.blobs.add(st.white, cv::Mat(), st.noise_white, params_.blobs, core::Polarity::kBright);
+      const BlobCounts& after = st.blobs.counts();
+      report.bright.candidates = after.candidates - before.candidates;
+      report.bright.clutter_pixels = after.clutter_pixels - before.clutter_pixels;
+      report.bright.clutter_tiles = after.clutter_tiles - before.clutter_tiles;
+      report.bright.components = after.components - before.components;
+    }
+  }
+  const std::vector<Blob>& blobs = st.blobs.finish(params_.blobs);
+  // Grouping counts belong to both responses together; they are reported with the dark ones.
+  report.dark.rejected_shape = st.blobs.counts().rejected_shape;
+  report.dark.dropped_over_max = st.blobs.counts().dropped_over_max;
+  for (const Blob& b : blobs) {
+    core::Detection d = detection_from_blob(b, camera, core::DetectorId::kMorphological);
+    if (in_mask(flare_mask, d)) {
+      ++report.removed_by_flare_mask;
+      continue;
+    }
+    if (params_.min_clutter_ratio > 0) {
+      const double spread = ring_spread(image, st.valid, b.box, params_.clutter_gap_px,
+                                        params_.clutter_ring_px, st.ring_hist);
+      if (spread > 0 && d.contrast < params_.min_clutter_ratio * spread) {
+        ++report.rejected_clutter;
+        continue;
+      }
+    }
+    out.push_back(d);
+  }
+  report.detections = static_cast<int>(out.size());
+  return report;
+}
+
+}  // namespace aotrack::detectors

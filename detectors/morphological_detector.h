@@ -1,0 +1,86 @@
+#pragma once
+// The morphological sky detector (paper Section IV-A, after Nussberger et al. 2014):
+// close-minus-open split into its two top-hats, so that each detection keeps its polarity:
+//   black top-hat B = close(I) - I   (objects darker than the sky around them)
+//   white top-hat W = I - open(I)    (brighter objects; lens flares too)
+// at full resolution, only inside the sky region (sky mask eroded by sky_margin_px) and
+// outside the flare mask. Each response is thresholded against a per-tile robust noise
+// estimate (detectors/tile_noise.h), its above-threshold pixels are grouped into connected
+// components, and components are merged by non-maximum suppression (detectors/blob_extractor.h).
+// A group is kept only if its contrast stands out against the grey-level spread in a ring
+// around it (min_clutter_ratio): cloud protrusions and edge fragments fail that. A band of half
+// the element's size along the frame's edge is not searched (the element is cut off there).
+//
+// Only the rows and columns that hold sky are filtered; the morphology runs in row strips in
+// parallel (detectors/strip_morphology.h), bit-identical to cv::morphologyEx.
+//
+// Threading: the detector is immutable after construction and may be shared; every concurrent
+// caller (one per camera) passes its own MorphologicalState, which holds every buffer, reused
+// from frame to frame (no allocation in the steady state for a fixed frame size). Parallelism
+// inside a call uses TBB tasks in the caller's arena.
+
+#include <array>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/camera.h"
+#include "core/detection.h"
+#include "core/result.h"
+#include "detectors/blob_extractor.h"
+#include "detectors/detection_util.h"
+#include "detectors/detector_params.h"
+#include "detectors/strip_morphology.h"
+#include "detectors/tile_noise.h"
+
+namespace aotrack::detectors {
+
+// What happened in one call, for logs and evaluation.
+struct MorphologicalReport {
+  double sky_fraction = 0.0;  // of the frame's pixels that were searched (after margin, flare)
+  cv::Rect searched;          // bounding box of the searched pixels
+  BlobCounts dark;            // counts of the dark and bright responses, and of the grouping
+  BlobCounts bright;
+  int removed_by_flare_mask = 0;  // groups whose peak or centroid lies in the flare mask
+  int rejected_clutter = 0;       // groups failing the local clutter test
+  int detections = 0;
+};
+
+// Per-camera state: buffers only.
+struct MorphologicalState {
+  cv::Mat valid;   // CV_8U: searched pixels
+  cv::Mat black;   // CV_8U black top-hat
+  cv::Mat white;   // CV_8U white top-hat
+  cv::Mat scratch;
+  StripMorphology morph;
+  TileNoiseMap noise_black;
+  TileNoiseMap noise_white;
+  BlobExtractor blobs;
+  std::array<std::uint32_t, 256> ring_hist{};
+};
+
+class MorphologicalDetector {
+ public:
+  // Precondition: params.validate() is empty (checked when the config is loaded).
+  explicit MorphologicalDetector(const MorphologicalParams& params);
+
+  const MorphologicalParams& params() const { return params_; }
+
+  // image: CV_8UC1 frame. sky_mask: CV_8UC1 of the same size, 255 (non-zero) = sky, or empty
+  // (the whole frame is sky). flare_mask: CV_8UC1, non-zero = flare, or empty. The camera's
+  // image size must match. Detections are appended to `out` (cleared first), strongest first.
+  // Errors: wrong types or sizes (named).
+  core::Result<MorphologicalReport> detect(const cv::Mat& image, const cv::Mat& sky_mask,
+                                           const cv::Mat& flare_mask,
+                                           const core::CameraModel& camera,
+                                           MorphologicalState& state,
+                                           std::vector<core::Detection>& out) const;
+
+ private:
+  MorphologicalParams params_;
+  cv::Mat close_kernel_;
+  cv::Mat open_kernel_;
+  cv::Mat margin_kernel_;
+};
+
+}  // namespace aotrack::detectors

@@ -1,0 +1,48 @@
+#pragma once
+// Strip-parallel grey-level morphology, bit-identical to cv::morphologyEx on the whole image.
+//
+// OpenCV runs erosion and dilation on one thread. Here the region is cut into row strips that
+// run as TBB tasks (in the caller's task arena). A single erosion or dilation of a strip reads
+// the rows around it from the parent image (OpenCV's ROI semantics); the compound operations
+// (open, close, top-hats) first compute the inner operation on the strip grown by the kernel's
+// half-height (halo rows) and half-width into a per-strip buffer, then the outer operation, and
+// keep the inner rows. Every output pixel therefore sees exactly the input pixels and borders it
+// sees in the serial call: the output is bit-identical, whatever the strip count or schedule.
+//
+// Only the pixels inside `region` are written; the others of `dst` are left as they are (dst is
+// (re)allocated to the source size and type when it differs, and then zero-filled).
+// Threading: one StripMorphology per concurrent caller (it owns the per-strip buffers, which
+// are reused from call to call: no allocation in the steady state for a fixed geometry).
+
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "detectors/detector_params.h"
+
+namespace aotrack::detectors {
+
+class StripMorphology {
+ public:
+  // op: cv::MORPH_ERODE, MORPH_DILATE, MORPH_OPEN, MORPH_CLOSE, MORPH_TOPHAT or MORPH_BLACKHAT.
+  // kernel: CV_8U, odd width and height, anchor at the centre. src: CV_8UC1.
+  // strips: number of row strips (>= 1); 1 still runs through the strip code path.
+  // region: the pixels to compute; clipped to the image. Default border as in morphologyEx.
+  void apply(const cv::Mat& src, cv::Mat& dst, int op, const cv::Mat& kernel, int strips,
+             const cv::Rect& region);
+  void apply(const cv::Mat& src, cv::Mat& dst, int op, const cv::Mat& kernel, int strips) {
+    apply(src, dst, op, kernel, strips, cv::Rect(0, 0, src.cols, src.rows));
+  }
+
+ private:
+  struct StripBuffers {
+    cv::Mat inner;  // the inner operation on the strip with its halo
+    cv::Mat outer;  // the outer operation on that
+  };
+  std::vector<StripBuffers> buffers_;
+};
+
+// The OpenCV structuring element (CV_8U, anchor at the centre) of a parameter block.
+cv::Mat make_structuring_element(const StructuringElement& element);
+
+}  // namespace aotrack::detectors

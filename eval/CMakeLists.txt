@@ -1,0 +1,16 @@
+# eval: scoring tracks against truth (Table I figures, AOT metrics, CLEAR-MOT) and the Table I suite.
+add_library(aotrack_eval
+  sequence_truth.cpp
+  track_evaluation.cpp
+  eval_report.cpp
+  pipeline_runner.cpp
+  frame_chain.cpp
+  suite_plots.cpp
+  suite.cpp
+  flare_evaluation.cpp
+  flare_plots.cpp
+)
+target_link_libraries(aotrack_eval
+  PUBLIC aotrack_core aotrack_config aotrack_tracking nlohmann_json::nlohmann_json opencv_core
+  PRIVATE aotrack_capture aotrack_detectors aotrack_flare aotrack_terrain aotrack_sim
+          opencv_imgproc opencv_imgcodecs aotrack_warnings)

@@ -1,0 +1,569 @@
+#include "eval/flare_evaluation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "capture/frame_reader.h"
+#include "config/sequence_loader.h"
+#include "core/angles.h"
+#include "core/rotation.h"
+#include "core/sequence_csv.h"
+#include "eval/flare_plots.h"
+#include "flare/flare_detector.h"
+#include "flare/flare_verifier.h"
+#include "flare/sun_for_frame.h"
+
+namespace aotrack::eval {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kKmPerDegLat = 111.195;  // mean meridian degree [km]
+constexpr double kReferenceWindowPx = 120.0;
+
+struct LoadedFlareSequence {
+  config::LoadedSequence seq;
+  std::string name;
+  std::vector<core::FlareTruthRow> flare;
+  std::multimap<std::pair<std::string, std::int64_t>, core::FlareGhostTruthRow> ghosts;
+  std::multimap<std::pair<std::string, std::int64_t>, core::VisibilityTruthRow> visibility;
+};
+
+struct FrameRef {
+  std::size_t seq = 0;
+  std::string camera;
+  std::int64_t frame_index = 0;
+  core::UtcNs utc_ns = 0;
+  double alpha_true_rad = 0.0;
+};
+
+// Inputs of the sun prediction for one frame, perturbable one at a time.
+struct SunInputs {
+  core::UtcNs t = 0;
+  flare::SunObserver obs{0, 0, 0};
+  core::EulerZYX attitude;
+};
+
+flare::SunInCamera predict(const SunInputs& in, const core::CameraModel& cam) {
+  return flare::sun_for_frame(in.t, in.obs, core::R_BN_from_euler(in.attitude), cam);
+}
+
+core::Result<LoadedFlareSequence> load_flare_sequence(const fs::path& dir) {
+  auto seq = config::load_sequence(dir);
+  if (!seq) return core::Error{dir.string() + ": " + seq.error().message};
+  LoadedFlareSequence out;
+  out.seq = std::move(seq).value();
+  out.name = out.seq.description.name.empty() ? dir.filename().string()
+                                               : out.seq.description.name;
+  const core::TruthSpec std_paths = core::standard_truth_paths();
+  const core::TruthSpec& t = out.seq.description.truth;
+  const fs::path flare_path = out.seq.resolve(t.flare.empty() ? std_paths.flare : t.flare);
+  if (!fs::exists(flare_path)) {
+    return core::Error{dir.string() + ": no flare truth (" + flare_path.string() + ")"};
+  }
+  auto flare = core::read_flare_truth_csv(flare_path);
+  if (!flare) return core::Error{flare.error().message};
+  out.flare = std::move(flare->rows);
+  const fs::path ghost_path =
+      out.seq.resolve(t.flare_ghosts.empty() ? std_paths.flare_ghosts : t.flare_ghosts);
+  if (fs::exists(ghost_path)) {
+    auto g = core::read_flare_ghosts_truth_csv(ghost_path);
+    if (!g) return core::Error{g.error().message};
+    for (auto& row : g->rows) out.ghosts.emplace(std::make_pair(row.camera, row.frame_index), row);
+  }
+  const fs::path vis_path =
+      out.seq.resolve(t.visibility.empty() ? std_paths.visibility : t.visibility);
+  if (fs::exists(vis_path)) {
+    auto v = core::read_visibility_truth_csv(vis_path);
+    if (!v) return core::Error{v.error().message};
+    for (auto& row : v->rows) {
+      out.visibility.emplace(std::make_pair(row.camera, row.frame_index), row);
+    }
+  }
+  return out;
+}
+
+// Frame readers by (sequence, camera), opened on first use, with the row of each frame index.
+class Frames {
+ public:
+  explicit Frames(const std::vector<LoadedFlareSequence>& seqs) : seqs_(seqs) {}
+  core::Result<cv::Mat> read(std::size_t seq, const std::string& camera, std::int64_t index) {
+    auto key = std::make_pair(seq, camera);
+    auto it = readers_.find(key);
+    if (it == readers_.end()) {
+      const auto& s = seqs_[seq].seq;
+      const core::CameraSpec* spec = s.description.find_camera(camera);
+      if (spec == nullptr) return core::Error{seqs_[seq].name + ": no camera " + camera};
+      auto ts = s.timestamps.find(camera);
+      if (ts == s.timestamps.end()) return core::Error{seqs_[seq].name + ": no frames of " + camera};
+      auto r = capture::FrameReader::open(s.dir, *spec, ts->second, core::FrameDepth::k8);
+      if (!r) return core::Error{seqs_[seq].name + ": " + r.error().message};
+      Entry e;
+      e.reader = std::move(r).value();
+      for (std::size_t row = 0; row < ts->second.size(); ++row) e.rows[ts->second[row].frame_index] = row;
+      it = readers_.emplace(key, std::move(e)).first;
+    }
+    auto row = it->second.rows.find(index);
+    if (row == it->second.rows.end()) {
+      return core::Error{seqs_[seq].name + ": frame " + std::to_string(index) + " of " + camera +
+                         " not in its frame table"};
+    }
+    return it->second.reader->read(row->second);
+  }
+
+ private:
+  struct Entry {
+    std::unique_ptr<capture::FrameReader> reader;
+    std::map<std::int64_t, std::size_t> rows;
+  };
+  const std::vector<LoadedFlareSequence>& seqs_;
+  std::map<std::pair<std::size_t, std::string>, Entry> readers_;
+};
+
+double quantile(const std::vector<double>& sorted, double q) {
+  if (sorted.empty()) return 0.0;
+  const double pos = q * static_cast<double>(sorted.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, sorted.size() - 1);
+  return sorted[lo] + (pos - static_cast<double>(lo)) * (sorted[hi] - sorted[lo]);
+}
+
+// Errors and convergence of one sweep point.
+struct Samples {
+  std::vector<double> initial, final;
+  int converged = 0;
+};
+
+ErrorStats stats_of(const std::vector<double>& v, int converged) {
+  ErrorStats s = error_stats(v);
+  s.converged_fraction = v.empty() ? 0.0 : static_cast<double>(converged) / v.size();
+  return s;
+}
+
+nlohmann::json stats_json(const ErrorStats& s) {
+  return {{"n", s.n},        {"median", s.median}, {"q25", s.q25},
+          {"q75", s.q75},    {"q95", s.q95},       {"max", s.max},
+          {"converged_fraction", s.converged_fraction}};
+}
+
+std::string fmt(double v, int digits = 2) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+std::string tick(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
+}  // namespace
+
+std::vector<std::string> FlareEvalOptions::validate() const {
+  std::vector<std::string> e;
+  if (sequences.empty()) e.push_back("--sequence: give at least one sequence directory");
+  if (out_dir.empty()) e.push_back("--out: required");
+  if (max_frames < 0) e.push_back("--max-frames: must be >= 0");
+  if (min_ghosts < 1) e.push_back("--min-ghosts: must be >= 1");
+  for (double w : widths_px) {
+    if (!(w >= 4 && w <= 2000)) e.push_back("widths: " + tick(w) + " outside [4, 2000]");
+  }
+  return e;
+}
+
+ErrorStats error_stats(std::vector<double> errors_deg) {
+  ErrorStats s;
+  s.n = static_cast<int>(errors_deg.size());
+  if (errors_deg.empty()) return s;
+  std::sort(errors_deg.begin(), errors_deg.end());
+  s.median = quantile(errors_deg, 0.5);
+  s.q25 = quantile(errors_deg, 0.25);
+  s.q75 = quantile(errors_deg, 0.75);
+  s.q95 = quantile(errors_deg, 0.95);
+  s.max = errors_deg.back();
+  return s;
+}
+
+core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) {
+  if (const auto e = opt.validate(); !e.empty()) return core::Error{e.front()};
+  const auto say = [&](const std::string& s) {
+    if (opt.progress) opt.progress(s);
+  };
+  std::vector<LoadedFlareSequence> seqs;
+  for (const auto& dir : opt.sequences) {
+    auto s = load_flare_sequence(dir);
+    if (!s) return s.error();
+    seqs.push_back(std::move(s).value());
+  }
+  FlareEvalResult res;
+
+  // Flare frames: enough ghosts, in front of the camera.
+  std::vector<FrameRef> all;
+  for (std::size_t i = 0; i < seqs.size(); ++i) {
+    int count = 0;
+    for (const auto& row : seqs[i].flare) {
+      if (row.ghost_count < opt.min_ghosts || !row.sun_px) continue;
+      all.push_back({i, row.camera, row.frame_index, row.utc_ns, row.alpha_true_rad});
+      ++count;
+    }
+    res.sequences.push_back(seqs[i].name + ": " + std::to_string(count) + " flare frames");
+  }
+  res.candidates_frames = static_cast<int>(all.size());
+  std::vector<FrameRef> chosen;
+  if (opt.max_frames == 0 || static_cast<int>(all.size()) <= opt.max_frames) {
+    chosen = all;
+  } else {
+    for (int k = 0; k < opt.max_frames; ++k) {
+      chosen.push_back(all[static_cast<std::size_t>(
+          (static_cast<double>(k) + 0.5) * all.size() / opt.max_frames)]);
+    }
+  }
+  if (chosen.empty()) return core::Error{"no frame with >= " + std::to_string(opt.min_ghosts) +
+                                         " ghosts in the given sequences"};
+
+  // One detector per window width; the reference one (120 px) serves the other sweeps.
+  flare::FlareConfig base;
+  base.declare_unverified = false;
+  std::vector<flare::FlareDetector> by_width;
+  for (double w : opt.widths_px) {
+    flare::FlareConfig c = base;
+    c.window_width_px = w;
+    auto d = flare::FlareDetector::create(c);
+    if (!d) return d.error();
+    by_width.push_back(std::move(d).value());
+  }
+  auto ref_det = flare::FlareDetector::create(base);
+  if (!ref_det) return ref_det.error();
+  flare::FlareDetector& det = *ref_det;
+
+  Frames frames(seqs);
+  std::vector<Samples> width_s(opt.widths_px.size());
+  std::map<std::string, std::vector<Samples>> sweep_s;
+  const std::vector<std::pair<std::string, const std::vector<double>*>> sweep_defs = {
+      {"time", &opt.time_offsets_min},         {"date", &opt.date_offsets_days},
+      {"latitude", &opt.position_offsets_km},  {"longitude", &opt.position_offsets_km},
+      {"altitude", &opt.altitude_offsets_m},   {"roll", &opt.attitude_offsets_deg},
+      {"pitch", &opt.attitude_offsets_deg},    {"yaw", &opt.attitude_offsets_deg}};
+  for (const auto& [name, xs] : sweep_defs) sweep_s[name].resize(xs->size());
+  std::vector<double> sun_err, image_err, sun_ms, image_ms;
+  int sun_conv = 0, image_conv = 0;
+
+  std::vector<core::MetaFeed> feeds;
+  for (const auto& ls : seqs) feeds.push_back(ls.seq.make_meta_feed());
+  const auto t_start = std::chrono::steady_clock::now();
+  int done = 0;
+  for (const FrameRef& f : chosen) {
+    const auto& ls = seqs[f.seq];
+    const core::CameraSpec* spec = ls.seq.description.find_camera(f.camera);
+    if (spec == nullptr) continue;
+    const core::CameraModel cam = spec->model();
+    auto img = frames.read(f.seq, f.camera, f.frame_index);
+    if (!img) return img.error();
+    const core::FrameMeta meta = feeds[f.seq].at(f.utc_ns);
+    if (!meta.valid()) continue;
+    SunInputs in;
+    in.t = f.utc_ns;
+    in.obs = {core::rad2deg(meta.position.lat_rad), core::rad2deg(meta.position.lon_rad),
+              meta.position.alt_m};
+    in.attitude = meta.attitude();
+    const auto err_of = [&](double alpha) {
+      return core::rad2deg(core::line_angle_diff(alpha, f.alpha_true_rad));
+    };
+    const auto run = [&](flare::FlareDetector& d, const SunInputs& s, Samples& out) {
+      const flare::SunInCamera sun = predict(s, cam);
+      auto r = d.detect(*img, cam, sun, nullptr);
+      if (!r) return;
+      out.initial.push_back(err_of(sun.line.alpha_rad));
+      out.final.push_back(err_of(r->alpha_rad));
+      out.converged += r->converged ? 1 : 0;
+    };
+    for (std::size_t k = 0; k < by_width.size(); ++k) run(by_width[k], in, width_s[k]);
+    {
+      auto r = det.detect(*img, cam, predict(in, cam), nullptr);
+      if (r) {
+        sun_err.push_back(err_of(r->alpha_rad));
+        sun_ms.push_back(r->time_ms);
+        sun_conv += r->converged ? 1 : 0;
+      }
+      auto ri = det.detect(*img, cam, std::nullopt, nullptr);
+      if (ri) {
+        image_err.push_back(err_of(ri->alpha_rad));
+        image_ms.push_back(ri->time_ms);
+        image_conv += ri->converged ? 1 : 0;
+      }
+    }
+    for (const auto& [name, xs] : sweep_defs) {
+      auto& samples = sweep_s[name];
+      for (std::size_t k = 0; k < xs->size(); ++k) {
+        const double x = (*xs)[k];
+        SunInputs s = in;
+        if (name == "time") s.t += static_cast<core::UtcNs>(std::llround(x * 60.0 * 1e9));
+        if (name == "date") s.t += static_cast<core::UtcNs>(std::llround(x * 86400.0 * 1e9));
+        if (name == "latitude") s.obs.lat_deg = std::clamp(s.obs.lat_deg + x / kKmPerDegLat, -90.0, 90.0);
+        if (name == "longitude") {
+          s.obs.lon_deg = core::wrap_180(
+              s.obs.lon_deg + x / (kKmPerDegLat * std::cos(core::deg2rad(in.obs.lat_deg))));
+        }
+        if (name == "altitude") s.obs.elevation_m = std::max(-400.0, s.obs.elevation_m + x);
+        if (name == "roll") s.attitude.roll += core::deg2rad(x);
+        if (name == "pitch") s.attitude.pitch += core::deg2rad(x);
+        if (name == "yaw") s.attitude.yaw += core::deg2rad(x);
+        run(det, s, samples[k]);
+      }
+    }
+    ++done;
+    if (done % 25 == 0 || done == static_cast<int>(chosen.size())) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      say("flare frames " + std::to_string(done) + "/" + std::to_string(chosen.size()) + ", " +
+          fmt(el, 0) + " s");
+    }
+  }
+  res.frames = done;
+
+  Sweep width{"width", "px @3296", {}};
+  for (std::size_t k = 0; k < opt.widths_px.size(); ++k) {
+    width.points.push_back({opt.widths_px[k], stats_of(width_s[k].initial, 0),
+                            stats_of(width_s[k].final, width_s[k].converged)});
+  }
+  res.sweeps.push_back(width);
+  const std::map<std::string, std::string> units = {
+      {"time", "min"}, {"date", "days"}, {"latitude", "km"}, {"longitude", "km"},
+      {"altitude", "m"}, {"roll", "deg"}, {"pitch", "deg"}, {"yaw", "deg"}};
+  for (const auto& [name, xs] : sweep_defs) {
+    Sweep s{name, units.at(name), {}};
+    for (std::size_t k = 0; k < xs->size(); ++k) {
+      const Samples& sm = sweep_s[name][k];
+      s.points.push_back({(*xs)[k], stats_of(sm.initial, 0), stats_of(sm.final, sm.converged)});
+    }
+    res.sweeps.push_back(s);
+  }
+  res.sun = stats_of(sun_err, sun_conv);
+  res.image = stats_of(image_err, image_conv);
+  {
+    const ErrorStats a = error_stats(sun_ms);
+    const ErrorStats b = error_stats(image_ms);
+    res.sun_ms_median = a.median;
+    res.sun_ms_q95 = a.q95;
+    res.image_ms_median = b.median;
+    res.image_ms_q95 = b.q95;
+  }
+
+  // Sequential pass with verification: intruders inside the window must never become flares.
+  if (opt.intruder_check) {
+    flare::FlareConfig cfg;
+    auto d = flare::FlareDetector::create(cfg);
+    if (!d) return d.error();
+    for (std::size_t i = 0; i < seqs.size(); ++i) {
+      const auto& ls = seqs[i];
+      const core::MetaFeed& feed = feeds[i];
+      for (const auto& cam_spec : ls.seq.description.cameras) {
+        auto ts = ls.seq.timestamps.find(cam_spec.id);
+        if (ts == ls.seq.timestamps.end()) continue;
+        const core::CameraModel cam = cam_spec.model();
+        flare::FlareVerifier verifier(cfg, cam.intrinsics().width);
+        for (const auto& row : ts->second) {
+          auto img = frames.read(i, cam_spec.id, row.frame_index);
+          if (!img) return img.error();
+          const core::FrameMeta meta = feed.at(row.utc_ns);
+          std::optional<flare::SunInCamera> sun;
+          if (meta.valid()) {
+            SunInputs in;
+            in.t = row.utc_ns;
+            in.obs = {core::rad2deg(meta.position.lat_rad), core::rad2deg(meta.position.lon_rad),
+                      meta.position.alt_m};
+            in.attitude = meta.attitude();
+            sun = predict(in, cam);
+          }
+          auto r = d->detect(*img, cam, sun, &verifier);
+          if (!r) return r.error();
+          ++res.sequential_frames;
+          res.declared_flares += static_cast<long>(r->flares.size());
+          const auto key = std::make_pair(cam_spec.id, row.frame_index);
+          const auto ghosts = ls.ghosts.equal_range(key);
+          for (const auto& fl : r->flares) {
+            for (auto g = ghosts.first; g != ghosts.second; ++g) {
+              if ((fl.centre_px - g->second.centre_px).norm() <= g->second.radius_px + 3.0) {
+                ++res.declared_on_ghosts;
+                break;
+              }
+            }
+          }
+          const flare::FlareWindow win{r->alpha_rad, r->principal_point_px, r->window_width_px,
+                                       cam.intrinsics().width, cam.intrinsics().height};
+          const auto vis = ls.visibility.equal_range(key);
+          for (auto v = vis.first; v != vis.second; ++v) {
+            const auto& vr = v->second;
+            if (!vr.in_view || vr.occluded.value_or(false) || !win.contains(vr.pixel)) continue;
+            ++res.intruder_in_window_frames;
+            bool declared = r->mask.contains(vr.pixel);
+            const double half_span = 0.5 * vr.wingspan_px.value_or(0.0);
+            for (const auto& fl : r->flares) {
+              declared |= (fl.centre_px - vr.pixel).norm() <= fl.radius_px + half_span + 2.0;
+            }
+            res.intruder_declared_flare += declared ? 1 : 0;
+          }
+        }
+        say("sequential pass: " + ls.name + " / " + cam_spec.id);
+      }
+    }
+  }
+
+  // Report.
+  std::ostringstream md;
+  md << "# Lens flare evaluation (paper Section III)\n\n";
+  md << "Flare frames evaluated: " << res.frames << " (of " << res.candidates_frames
+     << " with >= " << opt.min_ghosts << " ghosts)\n\n";
+  for (const auto& s : res.sequences) md << "- " << s << "\n";
+  md << "\nAngular error |alpha - alpha_true| [deg]; alpha_true is the flare line of the true sun "
+        "through the principal point (truth/flare.csv). \"initial\" is the sun prediction from "
+        "the measured (or perturbed) meta alone, \"final\" after the window / candidates / fit "
+        "refinement. w in pixels at the paper's 3296 px width (scaled to the frames).\n\n";
+  md << "## Sun-based against image-based (Fig. 9), w = 120\n\n";
+  md << "| method | n | median | q25 | q75 | q95 | max | converged | median ms | q95 ms |\n";
+  md << "|---|---|---|---|---|---|---|---|---|---|\n";
+  md << "| sun | " << res.sun.n << " | " << fmt(res.sun.median) << " | " << fmt(res.sun.q25) << " | "
+     << fmt(res.sun.q75) << " | " << fmt(res.sun.q95) << " | " << fmt(res.sun.max) << " | "
+     << fmt(100 * res.sun.converged_fraction, 0) << " % | " << fmt(res.sun_ms_median) << " | "
+     << fmt(res.sun_ms_q95) << " |\n";
+  md << "| image | " << res.image.n << " | " << fmt(res.image.median) << " | " << fmt(res.image.q25)
+     << " | " << fmt(res.image.q75) << " | " << fmt(res.image.q95) << " | " << fmt(res.image.max)
+     << " | " << fmt(100 * res.image.converged_fraction, 0) << " % | " << fmt(res.image_ms_median)
+     << " | " << fmt(res.image_ms_q95) << " |\n\n";
+  for (const auto& s : res.sweeps) {
+    md << "## " << s.name << " (" << s.unit << ")\n\n";
+    md << "| " << s.name << " | n | initial median | initial q95 | final median | final q25 | "
+          "final q75 | final q95 | converged |\n|---|---|---|---|---|---|---|---|---|\n";
+    for (const auto& p : s.points) {
+      md << "| " << tick(p.x) << " | " << p.final.n << " | " << fmt(p.initial.median) << " | "
+         << fmt(p.initial.q95) << " | " << fmt(p.final.median) << " | " << fmt(p.final.q25)
+         << " | " << fmt(p.final.q75) << " | " << fmt(p.final.q95) << " | "
+         << fmt(100 * p.final.converged_fraction, 0) << " % |\n";
+    }
+    md << "\n";
+  }
+  md << "## Intruders inside the flare window (sequential pass with verification)\n\n";
+  md << "- frames run: " << res.sequential_frames << "; flares declared: " << res.declared_flares
+     << ", of which on a true ghost: " << res.declared_on_ghosts << "\n";
+  md << "- (frame, intruder) pairs with the intruder inside the window: "
+     << res.intruder_in_window_frames << "; declared a flare or under the mask: "
+     << res.intruder_declared_flare << "\n\n";
+  // Targets of issue 5.
+  const auto attitude_ok = [&](const std::string& name) {
+    for (const auto& s : res.sweeps) {
+      if (s.name != name) continue;
+      for (const auto& p : s.points) {
+        if (std::abs(p.x) <= 4.0 + 1e-9 && (p.final.median > 1.0 || p.final.q95 > 3.0)) return false;
+      }
+    }
+    return true;
+  };
+  const double ratio = res.sun_ms_median > 0 ? res.image_ms_median / res.sun_ms_median : 0.0;
+  md << "## Targets\n\n| target | measured | met |\n|---|---|---|\n";
+  md << "| sun-based median <= 1 deg, q95 <= 3 deg (w = 120) | median " << fmt(res.sun.median)
+     << ", q95 " << fmt(res.sun.q95) << " | "
+     << (res.sun.median <= 1.0 && res.sun.q95 <= 3.0 ? "yes" : "no") << " |\n";
+  md << "| image-based q95 <= 10 deg | " << fmt(res.image.q95) << " | "
+     << (res.image.q95 <= 10.0 ? "yes" : "no") << " |\n";
+  for (const char* a : {"roll", "pitch", "yaw"}) {
+    md << "| refinement compensates " << a
+       << " errors up to +-4 deg (final median <= 1, q95 <= 3) | see table | "
+       << (attitude_ok(a) ? "yes" : "no") << " |\n";
+  }
+  md << "| image-based cost <= 5x sun-based (median ms) | " << fmt(ratio, 1) << "x | "
+     << (ratio <= 5.0 ? "yes" : "no") << " |\n";
+  md << "| no intruder inside the window declared a flare | " << res.intruder_declared_flare
+     << " of " << res.intruder_in_window_frames << " | "
+     << (res.intruder_declared_flare == 0 ? "yes" : "no") << " |\n";
+  res.markdown = md.str();
+
+  nlohmann::json j;
+  j["frames"] = res.frames;
+  j["candidate_frames"] = res.candidates_frames;
+  j["sequences"] = res.sequences;
+  j["sun"] = stats_json(res.sun);
+  j["image"] = stats_json(res.image);
+  j["sun_ms"] = {{"median", res.sun_ms_median}, {"q95", res.sun_ms_q95}};
+  j["image_ms"] = {{"median", res.image_ms_median}, {"q95", res.image_ms_q95}};
+  for (const auto& s : res.sweeps) {
+    nlohmann::json pts = nlohmann::json::array();
+    for (const auto& p : s.points) {
+      pts.push_back({{"x", p.x}, {"initial", stats_json(p.initial)}, {"final", stats_json(p.final)}});
+    }
+    j["sweeps"][s.name] = {{"unit", s.unit}, {"points", pts}};
+  }
+  j["sequential"] = {{"frames", res.sequential_frames},
+                     {"declared_flares", res.declared_flares},
+                     {"declared_on_ghosts", res.declared_on_ghosts},
+                     {"intruder_in_window", res.intruder_in_window_frames},
+                     {"intruder_declared_flare", res.intruder_declared_flare}};
+  res.json = j;
+
+  // Files.
+  std::error_code ec;
+  fs::create_directories(opt.out_dir, ec);
+  {
+    std::ofstream f(opt.out_dir / "flare_eval.md");
+    f << res.markdown;
+    std::ofstream g(opt.out_dir / "flare_eval.json");
+    g << j.dump(2) << '\n';
+    if (!f || !g) return core::Error{opt.out_dir.string() + ": cannot write the report"};
+  }
+  const auto write_png = [&](const std::string& file, const cv::Mat& img) -> bool {
+    return cv::imwrite((opt.out_dir / file).string(), img);
+  };
+  const std::map<std::string, std::pair<std::string, std::string>> fig = {
+      {"width", {"fig8_width.png", "Fig. 8: error against the window width w"}},
+      {"time", {"fig10_time.png", "Fig. 10: error against a time offset"}},
+      {"date", {"fig10_date.png", "Fig. 10: error against a date offset"}},
+      {"latitude", {"fig10_latitude.png", "Error against a latitude offset"}},
+      {"longitude", {"fig10_longitude.png", "Error against a longitude offset"}},
+      {"altitude", {"fig10_altitude.png", "Error against an altitude offset"}},
+      {"roll", {"fig11_roll.png", "Fig. 11: error against a roll offset"}},
+      {"pitch", {"fig11_pitch.png", "Fig. 11: error against a pitch offset"}},
+      {"yaw", {"fig11_yaw.png", "Fig. 11: error against a yaw offset"}}};
+  for (const auto& s : res.sweeps) {
+    BoxPlotSpec spec;
+    spec.title = fig.at(s.name).second + " (" + std::to_string(res.frames) + " frames)";
+    spec.x_label = s.name + " [" + s.unit + "]";
+    for (const auto& p : s.points) {
+      spec.x_ticks.push_back(tick(p.x));
+      spec.boxes.push_back(p.final);
+      if (s.name != "width") spec.line.push_back(p.initial.median);
+    }
+    spec.y_max = s.name == "width" ? 10.0 : 8.0;
+    spec.target = 1.0;
+    spec.target_name = "1 deg (median target)";
+    if (!write_png(fig.at(s.name).first, box_plot(spec))) {
+      return core::Error{(opt.out_dir / fig.at(s.name).first).string() + ": cannot write"};
+    }
+  }
+  {
+    BoxPlotSpec spec;
+    spec.title = "Fig. 9: sun-based vs image-based, w = 120 (median " + fmt(res.sun_ms_median) +
+                 " vs " + fmt(res.image_ms_median) + " ms per frame)";
+    spec.x_label = "method";
+    spec.x_ticks = {"sun", "image"};
+    spec.boxes = {res.sun, res.image};
+    spec.y_max = 20.0;
+    spec.box_name = "final error";
+    spec.target = 10.0;
+    spec.target_name = "10 deg (image q95 target)";
+    if (!write_png("fig9_methods.png", box_plot(spec))) {
+      return core::Error{(opt.out_dir / "fig9_methods.png").string() + ": cannot write"};
+    }
+  }
+  return res;
+}
+
+}  // namespace aotrack::eval

@@ -1,0 +1,324 @@
+#include "eval/frame_chain.h"
+
+#include <oneapi/tbb/enumerable_thread_specific.h>
+
+#include <chrono>
+#include <map>
+#include <mutex>
+
+#include "capture/frame_reader.h"
+#include "core/angles.h"
+#include "detectors/differencing_detector.h"
+#include "detectors/infinite_homography.h"
+#include "detectors/morphological_detector.h"
+#include "flare/flare_detector.h"
+#include "flare/sun_for_frame.h"
+#include "terrain/horizon.h"
+#include "terrain/sky_mask.h"
+#include "tracking/dtm_terrain_query.h"
+#include "tracking/tracker.h"
+
+namespace aotrack::eval {
+namespace {
+
+using SteadyClock = std::chrono::steady_clock;
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
+  return s;
+}
+
+// Everything one camera keeps from frame to frame.
+struct Lane {
+  const core::CameraSpec* spec = nullptr;
+  const std::vector<core::FrameTimestamp>* table = nullptr;
+  core::CameraModel model;
+  std::map<std::int64_t, std::size_t> row_of_index;
+  std::optional<terrain::SkyMasker> masker;
+  std::optional<flare::FlareDetector> flare;
+  std::unique_ptr<flare::FlareVerifier> verifier;
+  detectors::MorphologicalState morph_state;
+  detectors::DifferencingState diff_state;
+  cv::Mat sky_raw;
+  // The previous frame, handed to the next set by prepare().
+  cv::Mat prev_image, prev_flare;
+  std::optional<Eigen::Matrix3d> prev_R_BN;
+  std::int64_t prev_index = -1;
+};
+
+}  // namespace
+
+struct FrameChain::Impl {
+  const config::LoadedSequence* seq = nullptr;
+  PipelineOptions opt;
+  tracking::TrackingConfig tcfg;
+  std::shared_ptr<const terrain::Dtm> dtm;
+  std::optional<terrain::HorizonCache> horizon;
+  std::shared_ptr<tracking::TerrainQuery> terrain_query;
+  std::optional<detectors::MorphologicalDetector> morph;
+  std::optional<detectors::DifferencingDetector> diff;
+  std::optional<tracking::Tracker> tracker;
+  std::vector<Lane> lanes;
+  PipelineRunStats st;
+  std::mutex stats_mutex;  // stage times are recorded from concurrent steps
+  // Frame readers are not thread-safe: one set per thread, opened on first use.
+  tbb::enumerable_thread_specific<std::vector<std::unique_ptr<capture::FrameReader>>> readers;
+
+  void add_time(const char* stage, SteadyClock::time_point t0) {
+    const double ms =
+        std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
+    std::lock_guard<std::mutex> l(stats_mutex);
+    StageTime& t = st.stages[stage];
+    t.total_ms += ms;
+    ++t.calls;
+  }
+};
+
+FrameChain::FrameChain(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
+FrameChain::~FrameChain() = default;
+
+core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::LoadedSequence& seq,
+                                                             const PipelineOptions& opt) {
+  auto impl = std::make_unique<Impl>();
+  Impl& m = *impl;
+  m.seq = &seq;
+  m.opt = opt;
+  m.tcfg = opt.tracking;
+  m.tcfg.flare_filter.enabled = m.tcfg.flare_filter.enabled && opt.lens_flare_filter;
+  if (auto e = m.tcfg.validate(); !e.empty()) return core::Error{"tracking: " + join(e)};
+  if (auto e = opt.morphological.validate(); !e.empty()) {
+    return core::Error{"morphological detector: " + join(e)};
+  }
+  if (auto e = opt.differencing_params.validate(); !e.empty()) {
+    return core::Error{"differencing detector: " + join(e)};
+  }
+  const core::SequenceDescription& desc = seq.description;
+  if (desc.cameras.empty()) return core::Error{seq.dir.string() + ": the sequence has no camera"};
+
+  // Terrain: the sequence's DTM (heights corrected to the ellipsoid when the EGM96 grid is
+  // there, as the simulator does), else the ellipsoid.
+  if (opt.use_dtm && !desc.dtm.empty()) {
+    const std::string path = seq.resolve(desc.dtm).string();
+    terrain::DtmOptions dopt;
+    dopt.vertical = terrain::VerticalDatum::kEllipsoidEgm96;
+    auto d = terrain::Dtm::open(path, dopt);
+    if (!d) {
+      dopt.vertical = terrain::VerticalDatum::kAsStored;
+      d = terrain::Dtm::open(path, dopt);
+    }
+    if (!d) return core::Error{"DTM " + path + ": " + d.error().message};
+    m.dtm = *d;
+    m.st.terrain = "DTM " + path;
+  } else {
+    m.st.terrain = "WGS84 ellipsoid (no DTM)";
+  }
+  m.horizon.emplace(m.dtm, terrain::HorizonOptions{});
+  m.terrain_query = m.dtm ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
+                          : std::make_shared<tracking::DtmTerrainQuery>(0.0, terrain::RayOptions{});
+
+  auto flare_det = flare::FlareDetector::create(opt.flare);
+  if (!flare_det) return core::Error{"flare: " + flare_det.error().message};
+  m.morph.emplace(opt.morphological);
+  m.diff.emplace(opt.differencing_params);
+  m.tracker.emplace(m.tcfg, m.terrain_query);
+
+  m.lanes.resize(desc.cameras.size());
+  for (std::size_t c = 0; c < desc.cameras.size(); ++c) {
+    Lane& lane = m.lanes[c];
+    lane.spec = &desc.cameras[c];
+    lane.model = lane.spec->model();
+    const auto ts = seq.timestamps.find(lane.spec->id);
+    if (ts == seq.timestamps.end()) {
+      return core::Error{seq.dir.string() + ": camera '" + lane.spec->id + "' has no frame table"};
+    }
+    lane.table = &ts->second;
+    for (std::size_t r = 0; r < ts->second.size(); ++r) {
+      lane.row_of_index[ts->second[r].frame_index] = r;
+    }
+    // Fail early on an unreadable frame folder or video.
+    auto probe = capture::FrameReader::open(seq.dir, *lane.spec, ts->second, core::FrameDepth::k8);
+    if (!probe) return probe.error();
+    auto masker = terrain::SkyMasker::create(lane.model);
+    if (!masker) {
+      return core::Error{"sky mask, camera " + lane.spec->id + ": " + masker.error().message};
+    }
+    lane.masker = std::move(*masker);
+    lane.flare = *flare_det;
+    lane.verifier =
+        std::make_unique<flare::FlareVerifier>(opt.flare, lane.model.intrinsics().width);
+  }
+  m.st.cameras = static_cast<int>(m.lanes.size());
+  return std::unique_ptr<FrameChain>(new FrameChain(std::move(impl)));
+}
+
+std::size_t FrameChain::size() const {
+  std::size_t n = impl_->lanes[0].table->size();
+  if (impl_->opt.max_frames) n = std::min<std::size_t>(n, static_cast<std::size_t>(*impl_->opt.max_frames));
+  return n;
+}
+
+FrameSet FrameChain::make_set(std::size_t row) const {
+  const core::FrameTimestamp& ft = impl_->lanes[0].table->at(row);
+  FrameSet s;
+  s.frame_index = ft.frame_index;
+  s.utc_ns = ft.utc_ns;
+  s.cameras.resize(impl_->lanes.size());
+  for (std::size_t c = 0; c < impl_->lanes.size(); ++c) {
+    const auto it = impl_->lanes[c].row_of_index.find(ft.frame_index);
+    if (it == impl_->lanes[c].row_of_index.end()) continue;
+    s.cameras[c].present = true;
+    s.cameras[c].row = it->second;
+  }
+  return s;
+}
+
+core::Status FrameChain::decode(FrameSet& set) const {
+  Impl& m = *impl_;
+  const auto t0 = SteadyClock::now();
+  auto& readers = m.readers.local();
+  if (readers.empty()) readers.resize(m.lanes.size());
+  for (std::size_t c = 0; c < m.lanes.size(); ++c) {
+    CameraFrame& cf = set.cameras[c];
+    if (!cf.present) continue;
+    if (!readers[c]) {
+      auto r = capture::FrameReader::open(m.seq->dir, *m.lanes[c].spec, *m.lanes[c].table,
+                                          core::FrameDepth::k8);
+      if (!r) return r.error();
+      readers[c] = std::move(*r);
+    }
+    auto img = readers[c]->read(cf.row);
+    if (!img) return img.error();
+    cf.image = std::move(*img);
+  }
+  m.add_time("read", t0);
+  return core::ok_status();
+}
+
+core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
+  Impl& m = *impl_;
+  set.meta = meta;
+  if (!meta.valid()) ++m.st.frames_without_meta;
+  const Eigen::Matrix3d R_BN = meta.q_BN.normalized().toRotationMatrix();
+  const terrain::HorizonProfile* profile = nullptr;
+  auto t0 = SteadyClock::now();
+  if (meta.nav_valid) {
+    auto p = m.horizon->at(meta.position);
+    if (p) profile = *p;
+  }
+  for (std::size_t c = 0; c < m.lanes.size(); ++c) {
+    Lane& lane = m.lanes[c];
+    CameraFrame& cf = set.cameras[c];
+    if (!cf.present) continue;
+    // Sky region (255 only: the margin band around the horizon is not searched).
+    if (profile && meta.attitude_valid) {
+      lane.masker->compute(*profile, R_BN, lane.sky_raw);
+      cv::compare(lane.sky_raw, terrain::kMaskSky, cf.sky, cv::CMP_EQ);
+    }
+  }
+  m.add_time("sky", t0);
+  t0 = SteadyClock::now();
+  for (std::size_t c = 0; c < m.lanes.size(); ++c) {
+    Lane& lane = m.lanes[c];
+    CameraFrame& cf = set.cameras[c];
+    if (!cf.present) continue;
+    if (m.opt.lens_flare_filter) {
+      std::optional<flare::SunInCamera> sun;
+      if (meta.valid()) {
+        const flare::SunObserver obs{core::rad2deg(meta.position.lat_rad),
+                                     core::rad2deg(meta.position.lon_rad), meta.position.alt_m};
+        sun = flare::sun_for_frame(set.utc_ns, obs, R_BN, lane.model);
+      }
+      auto fr = lane.flare->detect(cf.image, lane.model, sun, lane.verifier.get());
+      if (!fr) return core::Error{"flare, camera " + lane.spec->id + ": " + fr.error().message};
+      if (!fr->flares.empty()) ++m.st.frames_with_flares;
+      fr->mask.render(cf.flare_mask);
+      cf.flare = std::make_shared<const flare::FlareResult>(std::move(*fr));
+    }
+    // Hand the previous frame to this set and remember this one for the next.
+    cf.prev_image = lane.prev_image;
+    cf.prev_flare = lane.prev_flare;
+    cf.prev_R_BN = lane.prev_R_BN;
+    cf.prev_index = lane.prev_index;
+    lane.prev_image = cf.image;
+    lane.prev_flare = cf.flare_mask;
+    lane.prev_R_BN = meta.attitude_valid ? std::optional<Eigen::Matrix3d>(R_BN) : std::nullopt;
+    lane.prev_index = set.frame_index;
+  }
+  if (m.opt.lens_flare_filter) m.add_time("flare", t0);
+  return core::ok_status();
+}
+
+core::Status FrameChain::detect_morph(FrameSet& set) {
+  Impl& m = *impl_;
+  const auto t0 = SteadyClock::now();
+  for (std::size_t c = 0; c < m.lanes.size(); ++c) {
+    Lane& lane = m.lanes[c];
+    CameraFrame& cf = set.cameras[c];
+    if (!cf.present) continue;
+    auto r = m.morph->detect(cf.image, cf.sky, cf.flare_mask, lane.model, lane.morph_state,
+                             cf.morph);
+    if (!r) return core::Error{"morphological, camera " + lane.spec->id + ": " + r.error().message};
+  }
+  m.add_time("morph", t0);
+  return core::ok_status();
+}
+
+core::Status FrameChain::detect_diff(FrameSet& set) {
+  Impl& m = *impl_;
+  if (!m.opt.differencing || set.skip_differencing || !set.meta.attitude_valid) {
+    return core::ok_status();
+  }
+  const auto t0 = SteadyClock::now();
+  const Eigen::Matrix3d R_BN = set.meta.q_BN.normalized().toRotationMatrix();
+  for (std::size_t c = 0; c < m.lanes.size(); ++c) {
+    Lane& lane = m.lanes[c];
+    CameraFrame& cf = set.cameras[c];
+    if (!cf.present || !cf.prev_R_BN || cf.prev_image.empty()) continue;
+    detectors::DiffFrame cur{cf.image, cf.flare_mask, cf.sky, set.frame_index};
+    detectors::DiffFrame prev{cf.prev_image, cf.prev_flare, cv::Mat(), cf.prev_index};
+    const Eigen::Matrix3d R_cp =
+        detectors::camera_rotation_between(lane.model.R_CB(), *cf.prev_R_BN, R_BN);
+    auto r = m.diff->detect(cur, prev, lane.model, R_cp, lane.diff_state, cf.diff);
+    if (!r) return core::Error{"differencing, camera " + lane.spec->id + ": " + r.error().message};
+  }
+  m.add_time("diff", t0);
+  return core::ok_status();
+}
+
+core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
+  Impl& m = *impl_;
+  const auto t0 = SteadyClock::now();
+  tracking::TrackerInput in;
+  in.frame_index = set.frame_index;
+  in.utc_ns = set.utc_ns;
+  in.meta = set.meta;
+  for (std::size_t c = 0; c < m.lanes.size(); ++c) {
+    CameraFrame& cf = set.cameras[c];
+    if (!cf.present) continue;
+    tracking::CameraDetections cd;
+    cd.camera_id = m.lanes[c].spec->id;
+    cd.camera = m.lanes[c].model;
+    cd.detections = cf.morph;
+    cd.detections.insert(cd.detections.end(), cf.diff.begin(), cf.diff.end());
+    cd.flare = cf.flare;
+    m.st.morph_detections += static_cast<std::int64_t>(cf.morph.size());
+    m.st.diff_detections += static_cast<std::int64_t>(cf.diff.size());
+    in.cameras.push_back(std::move(cd));
+  }
+  auto r = m.tracker->process(in);
+  if (!r) return r.error();
+  m.st.measurements += r->stats.measurements;
+  m.st.masked_measurements += r->stats.masked_measurements;
+  m.st.track_lines += static_cast<std::int64_t>(r->tracks.size());
+  ++m.st.frames;
+  m.add_time("track", t0);
+  set.output = *r;
+  return r;
+}
+
+const PipelineRunStats& FrameChain::stats() const { return impl_->st; }
+const std::string& FrameChain::terrain_description() const { return impl_->st.terrain; }
+const PipelineOptions& FrameChain::options() const { return impl_->opt; }
+
+}  // namespace aotrack::eval

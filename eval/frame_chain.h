@@ -1,0 +1,90 @@
+#pragma once
+// The per-frame detection chain in stage-sized steps, shared by the sequential evaluation
+// runner and the daemon's pipeline stages (app/run_command.cpp), so both run the same code:
+//
+//   decode  -> prepare (meta, sky mask, flare, previous frame)  -> morph | diff  -> track
+//
+// One FrameSet is one instant of every camera (frames with the same frame_index).
+//
+// Threading contract (what the daemon's stages rely on):
+//   - decode() may run concurrently on different frame sets (it touches only the set and a
+//     per-call reader).
+//   - prepare() keeps per-camera state (flare verification, horizon cache, previous frame):
+//     call it in frame order, one set at a time.
+//   - detect_morph() and detect_diff() may run concurrently with each other on the same set
+//     (they write disjoint fields) and each must be called in frame order, one set at a time
+//     (each keeps per-camera scratch buffers).
+//   - track() in frame order, one set at a time.
+
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "config/sequence_loader.h"
+#include "core/detection.h"
+#include "core/meta_feed.h"
+#include "core/status.h"
+#include "eval/pipeline_runner.h"
+#include "flare/flare_result.h"
+#include "tracking/track_report.h"
+
+namespace aotrack::eval {
+
+// Per camera, per frame set.
+struct CameraFrame {
+  bool present = false;  // the camera has a frame with this index
+  std::size_t row = 0;   // row of the camera's frame table
+  cv::Mat image;         // CV_8UC1 after decode
+  cv::Mat sky;           // 255 = sky (search region); empty without meta
+  cv::Mat flare_mask;    // 255 = flare; empty with the lens flare filter off
+  std::shared_ptr<const flare::FlareResult> flare;
+  // The previous frame of this camera (for differencing), attached by prepare().
+  cv::Mat prev_image, prev_flare;
+  std::optional<Eigen::Matrix3d> prev_R_BN;
+  std::int64_t prev_index = -1;
+  std::vector<core::Detection> morph, diff;
+};
+
+struct FrameSet {
+  std::int64_t frame_index = 0;
+  core::UtcNs utc_ns = 0;
+  core::FrameMeta meta;  // set by prepare() from the meta feed
+  std::vector<CameraFrame> cameras;
+  bool skip_differencing = false;  // degraded by the runtime
+  tracking::TrackerOutput output;  // set by track()
+};
+
+class FrameChain {
+ public:
+  // seq: the loaded sequence (its directory, cameras and frame tables); it must outlive the
+  // chain. Fails with the reason on an invalid configuration or unreadable DTM.
+  static core::Result<std::unique_ptr<FrameChain>> create(const config::LoadedSequence& seq,
+                                                          const PipelineOptions& options);
+  ~FrameChain();
+
+  // Frame sets in order of the first camera's frame table.
+  std::size_t size() const;
+  FrameSet make_set(std::size_t row) const;
+
+  core::Status decode(FrameSet& set) const;
+  // meta: the pose at the set's time (the caller owns the meta feed: a file's, or a live one).
+  core::Status prepare(FrameSet& set, const core::FrameMeta& meta);
+  core::Status detect_morph(FrameSet& set);
+  core::Status detect_diff(FrameSet& set);
+  core::Result<tracking::TrackerOutput> track(FrameSet& set);
+
+  const PipelineRunStats& stats() const;  // counts; valid when no step is running
+  const std::string& terrain_description() const;
+  const PipelineOptions& options() const;
+
+ private:
+  struct Impl;
+  explicit FrameChain(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace aotrack::eval

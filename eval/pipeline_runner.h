@@ -1,0 +1,72 @@
+#pragma once
+// The full detection pipeline over a recorded (or simulated) sequence, one stage after another
+// on the calling thread, frame by frame in order (the daemon's stages without its threads):
+//
+//   frames (capture/frame_reader.h) + meta at frame time (config/sequence_loader.h)
+//     -> sky mask from the horizon (terrain/: the sequence's DTM, else the ellipsoid)
+//     -> lens flare stage (flare/flare_detector.h, sun from SPA) when the LFF is on
+//     -> morphological detector (sky only) and differencing detector, both behind the flare mask
+//     -> fusion + tracker + false-track filters (tracking/), ground filter on the same terrain
+//     -> tracks as JSON lines.
+//
+// With the lens flare filter off, the flare stage does not run: the detectors get no flare mask
+// and the tracker's flare filter is disabled. The cameras are taken as synchronised: frames of
+// every camera with the same frame_index form one tracker frame at the first camera's time.
+// Deterministic: the same sequence and options give the same tracks. Stage times are measured
+// here (wall clock, steady_clock), not inside the algorithms.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+
+#include "core/result.h"
+#include "detectors/detector_params.h"
+#include "flare/flare_config.h"
+#include "tracking/tracking_config.h"
+
+namespace aotrack::eval {
+
+struct PipelineOptions {
+  bool lens_flare_filter = true;
+  bool differencing = true;
+  bool use_dtm = true;  // the sequence's DTM for the sky mask and the ground filter
+  tracking::TrackingConfig tracking;
+  flare::FlareConfig flare;
+  detectors::MorphologicalParams morphological;
+  detectors::DifferencingParams differencing_params;
+  std::optional<std::int64_t> max_frames;  // stop after this many frames
+};
+
+struct StageTime {
+  double total_ms = 0.0;
+  std::int64_t calls = 0;
+  double mean_ms() const { return calls ? total_ms / static_cast<double>(calls) : 0.0; }
+};
+
+struct PipelineRunStats {
+  std::int64_t frames = 0;
+  int cameras = 0;
+  std::int64_t morph_detections = 0;
+  std::int64_t diff_detections = 0;
+  std::int64_t measurements = 0;
+  std::int64_t masked_measurements = 0;
+  std::int64_t frames_with_flares = 0;  // camera-frames where the flare stage declared a flare
+  std::int64_t frames_without_meta = 0;
+  std::int64_t track_lines = 0;
+  std::string terrain;                  // what the sky mask and ground filter used
+  std::map<std::string, StageTime> stages;  // "read", "sky", "flare", "morph", "diff", "track"
+};
+
+using PipelineProgress = std::function<void(std::int64_t done, std::int64_t total)>;
+
+// Runs the pipeline on the sequence in `sequence_dir` and writes the tracks to `tracks_file`.
+// Fails with the file and reason on unreadable input or an invalid configuration.
+core::Result<PipelineRunStats> run_pipeline(const std::filesystem::path& sequence_dir,
+                                            const PipelineOptions& options,
+                                            const std::filesystem::path& tracks_file,
+                                            const PipelineProgress& progress = {});
+
+}  // namespace aotrack::eval

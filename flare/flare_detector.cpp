@@ -1,0 +1,209 @@
+#include "flare/flare_detector.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+#include "core/angles.h"
+
+namespace aotrack::flare {
+
+namespace {
+
+double elapsed_ms(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::optional<core::Error> check_image(const cv::Mat& image, const core::CameraModel& camera) {
+  if (image.empty()) return core::Error{"flare: empty image"};
+  if (image.type() != CV_8UC1) {
+    return core::Error{"flare: image must be 8-bit single channel (CV_8UC1), got type " +
+                       std::to_string(image.type())};
+  }
+  const auto& k = camera.intrinsics();
+  if (image.cols != k.width || image.rows != k.height) {
+    std::ostringstream s;
+    s << "flare: image is " << image.cols << "x" << image.rows << " but the camera model is "
+      << k.width << "x" << k.height;
+    return core::Error{s.str()};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+core::Result<FlareDetector> FlareDetector::create(const FlareConfig& cfg) {
+  const std::vector<std::string> errors = cfg.validate();
+  if (!errors.empty()) {
+    std::string msg = "flare config:";
+    for (const auto& e : errors) msg += " " + e + ";";
+    msg.pop_back();
+    return core::Error{msg};
+  }
+  return FlareDetector(cfg);
+}
+
+core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
+                                                const core::CameraModel& camera,
+                                                const std::optional<SunInCamera>& sun,
+                                                FlareVerifier* verifier) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (auto err = check_image(image, camera)) return *err;
+  const auto& k = camera.intrinsics();
+  const Eigen::Vector2d c(k.cx, k.cy);
+  const double w = cfg_.scaled(cfg_.window_width_px, image.cols);
+  double alpha0 = 0.0;
+  FlareMethod method = FlareMethod::kImage;
+  SunHint hint;
+  if (sun) {
+    alpha0 = sun->line.alpha_rad;
+    method = FlareMethod::kSun;
+    // A sun image farther than ~20 focal lengths (within ~3 deg of 90 deg off axis) is a poor
+    // reference for m; the side is enough then.
+    if (!sun->image.behind && (sun->image.pixel - c).norm() < 20.0 * k.fx) {
+      hint.px = sun->image.pixel;
+    }
+    hint.side = sun->line.side == core::LineSide::kNegative   ? -1
+                : sun->line.side == core::LineSide::kPositive ? 1
+                                                              : 0;
+  } else {
+    const DirectionEstimate est = search_.search(image, c, cfg_, w);
+    alpha0 = est.alpha_rad;
+    method = est.used_sun_prior ? FlareMethod::kSunInFrame : FlareMethod::kImage;
+    if (est.sun) {
+      hint.px = est.sun->centre_px;
+      hint.radius_px = est.sun->radius_px;
+    }
+  }
+  auto r = refine_from(image, camera, alpha0, method, hint, verifier);
+  if (r) r->time_ms = elapsed_ms(t0);
+  return r;
+}
+
+double FlareDetector::reject_near_bright(const SunHint& sun, int image_width) {
+  const double margin = cfg_.scaled(cfg_.blooming_margin_px, image_width);
+  // The sun: the measured blob, else the saturated exclusion nearest the predicted sun image
+  // (the prediction may be off by the attitude error).
+  double sun_radius = sun.radius_px;
+  std::optional<Eigen::Vector2d> sun_centre = sun.px;
+  if (sun.px && sun_radius <= 0.0) {
+    double best = 0.1 * image_width;
+    for (const auto& d : exclusions_) {
+      const double dist = (d.centre_px - *sun.px).norm() - d.radius_px;
+      if (d.saturated && dist <= best) {
+        best = dist;
+        sun_centre = d.centre_px;
+        sun_radius = d.radius_px;
+      }
+    }
+  }
+  for (auto& cand : cands_) {
+    if (cand.reject != RejectReason::kNone) continue;
+    if (sun_centre && sun_radius > 0.0 &&
+        (cand.centre_px - *sun_centre).norm() <= cfg_.sun_exclusion_factor * sun_radius + margin) {
+      cand.reject = RejectReason::kSunDisk;
+      continue;
+    }
+    for (const auto& d : exclusions_) {
+      if ((cand.centre_px - d.centre_px).norm() <= d.radius_px + margin) {
+        cand.reject = RejectReason::kBlooming;
+        break;
+      }
+    }
+  }
+  return sun_radius;
+}
+
+core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
+                                                     const core::CameraModel& camera,
+                                                     double alpha0_rad, FlareMethod method,
+                                                     const SunHint& sun,
+                                                     FlareVerifier* verifier) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (auto err = check_image(image, camera)) return *err;
+  const auto& k = camera.intrinsics();
+  FlareResult r;
+  r.method = method;
+  r.principal_point_px = {k.cx, k.cy};
+  r.window_width_px = cfg_.scaled(cfg_.window_width_px, image.cols);
+  r.alpha_initial_rad = core::wrap_line_angle(alpha0_rad);
+  r.sun_px = sun.px;
+  const Eigen::Vector2d c = r.principal_point_px;
+  const CandidateParams params = CandidateParams::from_config(cfg_, image.cols);
+  const double huber = cfg_.scaled(cfg_.huber_delta_px, image.cols);
+  const double thr = core::deg2rad(cfg_.alpha_threshold_deg);
+  const double max_step = core::deg2rad(cfg_.max_step_deg);
+
+  double alpha = r.alpha_initial_rad;
+  FlareWindow win{alpha, c, r.window_width_px, image.cols, image.rows};
+  for (int it = 1; it <= cfg_.max_iterations; ++it) {
+    win.alpha_rad = alpha;
+    strip_.extract(image, win);
+    extractor_.extract(strip_, params, cands_, exclusions_, cfg_.max_elongation);
+    r.sun_radius_px = reject_near_bright(sun, image.cols);
+    reject_clutter(cands_, cfg_.scaled(cfg_.clutter_radius_px, image.cols),
+                   cfg_.clutter_max_neighbours);
+    r.iterations = it;
+    points_.clear();
+    for (const auto& cand : cands_) {
+      if (cand.reject == RejectReason::kNone) points_.push_back({cand.centre_px, cand.weight});
+    }
+    if (static_cast<int>(points_.size()) < cfg_.min_fit_candidates) break;
+    const LineFitResult fit = fit_line_through_point(points_, c, alpha, huber);
+    if (!fit.ok) break;
+    // Signed change in (-pi/2, pi/2], limited to max_step.
+    double step = core::wrap_line_angle(fit.alpha_rad - alpha);
+    if (step > core::kPi / 2) step -= core::kPi;
+    step = std::clamp(step, -max_step, max_step);
+    alpha = core::wrap_line_angle(alpha + step);
+    if (std::abs(step) <= thr) {
+      r.converged = true;
+      break;
+    }
+  }
+  r.alpha_rad = alpha;
+
+  // The last pass's candidates against the final line.
+  win.alpha_rad = alpha;
+  LineFrame line;
+  line.c = c;
+  line.d = win.dir();
+  line.scale_px = k.fx;
+  if (sun.px && (*sun.px - c).norm() > 1.0) {
+    if (line.d.dot(*sun.px - c) < 0) line.d = -line.d;
+    line.scale_px = (*sun.px - c).norm();
+  } else if (sun.side < 0) {
+    line.d = -line.d;
+  }
+  const double accept = cfg_.scaled(cfg_.accept_distance_px, image.cols);
+  std::vector<FlareCandidate> accepted;
+  for (auto& cand : cands_) {
+    cand.offset_px = win.offset(cand.centre_px);
+    cand.m = line.m(cand.centre_px);
+    if (cand.reject == RejectReason::kNone && std::abs(cand.offset_px) > accept) {
+      cand.reject = RejectReason::kOffLine;
+    }
+    if (cand.reject == RejectReason::kNone) accepted.push_back(cand);
+  }
+  r.candidates = cands_;
+  if (verifier != nullptr) {
+    r.flares = verifier->update(accepted, line);
+  } else if (cfg_.declare_unverified) {
+    for (const auto& cand : accepted) {
+      Flare f;
+      f.centre_px = cand.centre_px;
+      f.radius_px = cand.radius_px;
+      f.m = cand.m;
+      f.confidence = 0.3;
+      r.flares.push_back(f);
+    }
+  }
+  r.mask.width = image.cols;
+  r.mask.height = image.rows;
+  const double margin = cfg_.scaled(cfg_.mask_margin_px, image.cols);
+  for (const auto& f : r.flares) r.mask.discs.push_back({f.centre_px, f.radius_px + margin});
+  r.time_ms = elapsed_ms(t0);
+  return r;
+}
+
+}  // namespace aotrack::flare

@@ -1,0 +1,80 @@
+#pragma once
+// The lens flare stage for one camera (paper Fig. 7): the initial direction (from the sun when
+// the frame's meta is usable, else from the image), then repeat { window, candidates, robust
+// line fit, update alpha } until |delta alpha| <= alpha_threshold or max_iterations, then the
+// final classification against the line, temporal verification and the mask.
+//
+// Threading: an algorithm without threads or clocks of its own besides timing itself; it keeps
+// scratch buffers, so one detector serves one stage (camera) and calls must not overlap. The
+// per-sequence state lives in the FlareVerifier the caller passes in.
+//
+// Cost: only the window's pixels are read on the sun path (a strip of about w x image diagonal);
+// the image path reads the whole image once, downsampled.
+
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "core/camera.h"
+#include "core/result.h"
+#include "flare/flare_candidates.h"
+#include "flare/flare_config.h"
+#include "flare/flare_result.h"
+#include "flare/flare_verifier.h"
+#include "flare/flare_window.h"
+#include "flare/image_direction.h"
+#include "flare/line_fit.h"
+#include "flare/sun_in_camera.h"
+
+namespace aotrack::flare {
+
+class FlareDetector {
+ public:
+  // Fails with every violated constraint of cfg (see FlareConfig::validate).
+  static core::Result<FlareDetector> create(const FlareConfig& cfg);
+
+  // image: CV_8UC1 of the camera's size. sun: the sun in this camera for this frame, or nullopt
+  // when the frame's meta (time, position, attitude) is missing or invalid. verifier: this
+  // camera's per-sequence state, or nullptr for a single image (then flares are declared only
+  // when cfg.declare_unverified). Fails on a wrong image type or size.
+  core::Result<FlareResult> detect(const cv::Mat& image, const core::CameraModel& camera,
+                                   const std::optional<SunInCamera>& sun,
+                                   FlareVerifier* verifier);
+
+  // What is known of the sun's image for one frame.
+  struct SunHint {
+    std::optional<Eigen::Vector2d> px;  // the sun's image (may lie outside the image) [px]
+    double radius_px = 0.0;             // its measured blob radius, 0 when not measured
+    // Which way along the line the sun lies when px is unknown (sun behind the camera): +1 along
+    // (cos alpha, -sin alpha), -1 against, 0 unknown.
+    int side = 0;
+  };
+
+  // The refinement and what follows from a given initial alpha (the evaluation's entry point for
+  // perturbed meta, and the second half of detect()).
+  core::Result<FlareResult> refine_from(const cv::Mat& image, const core::CameraModel& camera,
+                                        double alpha0_rad, FlareMethod method,
+                                        const SunHint& sun, FlareVerifier* verifier);
+
+  const FlareConfig& config() const { return cfg_; }
+
+ private:
+  explicit FlareDetector(const FlareConfig& cfg) : cfg_(cfg) {}
+  // Rejects candidates near exclusions and the sun; returns the sun radius found [px].
+  double reject_near_bright(const SunHint& sun, int image_width);
+
+  FlareConfig cfg_;
+  WindowStrip strip_;
+  CandidateExtractor extractor_;
+  ImageDirectionSearch search_;
+  std::vector<FlareCandidate> cands_;
+  std::vector<ExclusionDisc> exclusions_;
+  std::vector<WeightedPoint> points_;
+};
+
+// Draws the result on a copy of `image` scaled to `out_width` px wide (BGR): the window edges,
+// the final line, the sun, candidates by reject reason and the declared flares.
+cv::Mat draw_flare_overlay(const cv::Mat& image, const FlareResult& r, int out_width);
+
+}  // namespace aotrack::flare

@@ -1,0 +1,95 @@
+#pragma once
+// What the lens flare stage produces for one frame of one camera: the flare direction alpha,
+// how it was found, the candidates it looked at, the flares it declared, and the mask the
+// detectors and the tracker use to drop detections on flares.
+//
+// Pixels as in core/camera.h (u right, v down, (0, 0) the centre of the top-left pixel). alpha
+// as in the README: [0, pi), counter-clockwise from image +x as displayed, through the principal
+// point. Position along the line: a point p on the line is c + m (s - c), c the principal point
+// and s the sun's image (or, when the sun is not imaged, a reference point one focal length from
+// c along (cos alpha, -sin alpha)); m > 0 on the sun's side.
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+namespace aotrack::flare {
+
+enum class FlareMethod {
+  kSun,         // alpha from the sun position, the frame's pose and the camera mount
+  kSunInFrame,  // no usable meta; the sun is a large saturated blob in the image: its line
+  kImage,       // no usable meta, no sun blob: the image-only sweep over alpha
+};
+std::string_view method_name(FlareMethod m);
+
+// Why a connected component in the window is not a flare candidate.
+enum class RejectReason {
+  kNone,        // a candidate
+  kTooSmall,    // below min_area (noise the opening left)
+  kBlooming,    // larger than max_area, or next to such an area
+  kSunDisk,     // the sun's own saturated disk or its immediate halo
+  kElongated,   // a streak (star spike, horizon, glint line)
+  kClutter,     // one of a dense cluster (sun glint on water, texture): ghosts lie apart
+  kOffLine,     // farther than accept_distance from the final line
+};
+std::string_view reject_name(RejectReason r);
+
+// One connected component found in the lens flare window.
+struct FlareCandidate {
+  Eigen::Vector2d centre_px{0, 0};  // intensity-weighted centroid [px]
+  double area_px = 0.0;             // pixel count after the opening [px^2]
+  double radius_px = 0.0;           // largest distance of a pixel from the centre [px]
+  double elongation = 1.0;          // sqrt(lambda_max / lambda_min) of the second moments
+  double contrast = 0.0;            // mean grey level above the local threshold mean
+  double weight = 0.0;              // weight in the line fit and the sweep
+  double offset_px = 0.0;           // signed perpendicular distance to the line [px]
+  double m = 0.0;                   // position along the line, see the header comment
+  RejectReason reject = RejectReason::kNone;
+};
+
+// A declared flare.
+struct Flare {
+  Eigen::Vector2d centre_px{0, 0};  // [px]
+  double radius_px = 0.0;           // [px], without the mask margin
+  double m = 0.0;                   // position along the line (c + m (s - c))
+  double confidence = 0.0;          // [0, 1]: grows with the frames it was seen consistently
+  int track_id = -1;                // id in the verifier; -1 when declared from one frame
+  int frames_seen = 1;              // frames it was associated in, including this one
+  double line_motion_px = 0.0;      // how far the moving line carried it while tracked [px]
+};
+
+// The flare mask as discs (each flare's disc grown by the margin). Cheap to test a detection
+// against; render() draws it into a caller-owned image (no allocation when already sized).
+struct FlareMask {
+  int width = 0;   // [px]
+  int height = 0;  // [px]
+  struct Disc {
+    Eigen::Vector2d centre_px{0, 0};
+    double radius_px = 0.0;  // including the margin
+  };
+  std::vector<Disc> discs;
+
+  bool contains(const Eigen::Vector2d& uv) const;
+  // out becomes CV_8UC1 width x height: 255 inside a disc, 0 elsewhere.
+  void render(cv::Mat& out) const;
+};
+
+struct FlareResult {
+  double alpha_rad = 0.0;          // final flare direction [0, pi)
+  double alpha_initial_rad = 0.0;  // where the refinement started
+  FlareMethod method = FlareMethod::kImage;
+  bool converged = false;  // the last update was below alpha_threshold within max_iterations
+  int iterations = 0;      // window / candidates / fit passes run
+  double window_width_px = 0.0;              // w used for this image size [px]
+  Eigen::Vector2d principal_point_px{0, 0};  // c [px]
+  std::optional<Eigen::Vector2d> sun_px;     // the sun's image (predicted or the blob's centre)
+  double sun_radius_px = 0.0;                // radius of the sun blob, when one was measured
+  std::vector<FlareCandidate> candidates;    // last pass's components, with reject reasons
+  std::vector<Flare> flares;                 // declared flares
+  FlareMask mask;
+  double time_ms = 0.0;  // wall time of the stage for this frame [ms]
+};
+
+}  // namespace aotrack::flare

@@ -1,0 +1,135 @@
+#include "flare/flare_window.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+namespace aotrack::flare {
+
+Eigen::Vector2d FlareWindow::dir() const {
+  return {std::cos(alpha_rad), -std::sin(alpha_rad)};
+}
+
+Eigen::Vector2d FlareWindow::normal() const {
+  return {std::sin(alpha_rad), std::cos(alpha_rad)};
+}
+
+bool FlareWindow::contains(const Eigen::Vector2d& p) const {
+  return p.x() > -0.5 && p.y() > -0.5 && p.x() < image_width - 0.5 &&
+         p.y() < image_height - 0.5 && std::abs(offset(p)) <= 0.5 * width_px;
+}
+
+void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
+  CV_Assert(image.type() == CV_8UC1 && image.cols == win.image_width &&
+            image.rows == win.image_height);
+  const double s = std::sin(win.alpha_rad);
+  const double co = std::cos(win.alpha_rad);
+  steep_ = std::abs(s) >= std::abs(co);
+  // Strip columns walk the image axis closest to the line; the window's extent across one such
+  // image line is w / |sin| (steep) or w / |cos| (flat), at most w * sqrt(2).
+  const int n_lines = steep_ ? image.rows : image.cols;
+  const int line_len = steep_ ? image.cols : image.rows;
+  const double across = steep_ ? s : co;  // component of n along the across image axis
+  const double other = steep_ ? co : s;   // component of n along the walked image axis
+  const double span = win.width_px / std::abs(across);
+  const int nrows = static_cast<int>(std::ceil(span)) + 1;
+  const double ca = steep_ ? win.c.x() : win.c.y();  // centre on the across axis
+  const double cl = steep_ ? win.c.y() : win.c.x();  // centre on the walked axis
+
+  // Image line t: the window centre is at a(t) = ca - other (t - cl) / across.
+  offset_.assign(static_cast<std::size_t>(n_lines), 0);
+  lo_.assign(static_cast<std::size_t>(n_lines), 0);
+  hi_.assign(static_cast<std::size_t>(n_lines), 0);
+  int first = -1;
+  int last = -1;
+  for (int t = 0; t < n_lines; ++t) {
+    const double centre = ca - other * (t - cl) / across;
+    const int off = static_cast<int>(std::lround(centre - 0.5 * (nrows - 1)));
+    const auto k = static_cast<std::size_t>(t);
+    offset_[k] = off;
+    lo_[k] = std::max(0, -off);
+    hi_[k] = std::min(nrows, line_len - off);
+    if (hi_[k] > lo_[k]) {
+      if (first < 0) first = t;
+      last = t;
+    }
+  }
+  if (first < 0) {
+    pixels_.view(nrows, 0, CV_8UC1);
+    valid_.view(nrows, 0, CV_8UC1);
+    first_ = 0;
+    offset_.clear();
+    lo_.clear();
+    hi_.clear();
+    return;
+  }
+  // Keep the image lines that meet the window (contiguous: the clipped window is convex).
+  for (auto* v : {&offset_, &lo_, &hi_}) {
+    v->erase(v->begin() + last + 1, v->end());
+    v->erase(v->begin(), v->begin() + first);
+  }
+  first_ = first;
+  const int ncols = last - first + 1;
+  // Gather into a tall buffer, one row per image line t = first + i (then one transpose into
+  // the wide strip). Steep lines: each tall row is a contiguous piece of an image row. Flat
+  // lines: each tall row is a piece of an image column, gathered image row by image row (a
+  // column walk would touch a new page per pixel); an image row v covers the tall rows whose
+  // offset is in [v - nrows + 1, v], a contiguous range since the offsets are monotonic.
+  cv::Mat& tall = tall_.view(ncols, nrows, CV_8UC1);
+  cv::Mat& tall_valid = tall_valid_.view(ncols, nrows, CV_8UC1);
+  if (steep_) {
+    for (int i = 0; i < ncols; ++i) {
+      const auto k = static_cast<std::size_t>(i);
+      const int off = offset_[k];
+      std::memcpy(tall.ptr<std::uint8_t>(i) + lo_[k], image.ptr<std::uint8_t>(first + i) + off + lo_[k],
+                  static_cast<std::size_t>(hi_[k] - lo_[k]));
+    }
+  } else {
+    const bool increasing = offset_.back() >= offset_.front();
+    const auto tall_step = static_cast<std::ptrdiff_t>(tall.step[0]);
+    std::uint8_t* tall_data = tall.data;
+    for (int v = 0; v < image.rows; ++v) {
+      const auto lo_it = std::partition_point(offset_.begin(), offset_.end(), [&](int off) {
+        return increasing ? off + nrows - 1 < v : off > v;
+      });
+      const auto hi_it = std::partition_point(lo_it, offset_.end(), [&](int off) {
+        return increasing ? off <= v : off + nrows - 1 >= v;
+      });
+      const auto ia = static_cast<int>(lo_it - offset_.begin());
+      const auto ib = static_cast<int>(hi_it - offset_.begin());
+      const std::uint8_t* src = image.ptr<std::uint8_t>(v) + first;
+      for (int i = ia; i < ib; ++i) {
+        tall_data[i * tall_step + (v - offset_[static_cast<std::size_t>(i)])] = src[i];
+      }
+    }
+  }
+  for (int i = 0; i < ncols; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    const int lo = lo_[k];
+    const int hi = hi_[k];
+    std::uint8_t* dst = tall.ptr<std::uint8_t>(i);
+    if (lo > 0) std::memset(dst, dst[lo], static_cast<std::size_t>(lo));
+    if (hi < nrows) std::memset(dst + hi, dst[hi - 1], static_cast<std::size_t>(nrows - hi));
+    std::uint8_t* v = tall_valid.ptr<std::uint8_t>(i);
+    std::memset(v, 0, static_cast<std::size_t>(nrows));
+    std::memset(v + lo, 255, static_cast<std::size_t>(hi - lo));
+  }
+  cv::transpose(tall, pixels_.view(nrows, ncols, CV_8UC1));
+  cv::transpose(tall_valid, valid_.view(nrows, ncols, CV_8UC1));
+}
+
+long WindowStrip::valid_count() const {
+  long n = 0;
+  for (std::size_t i = 0; i < lo_.size(); ++i) n += hi_[i] - lo_[i];
+  return n;
+}
+
+RegionMap WindowStrip::region_map() const {
+  RegionMap m;
+  m.col_shift = offset_.data();
+  m.swap = steep_;
+  m.offset = steep_ ? Eigen::Vector2d(0, first_) : Eigen::Vector2d(first_, 0);
+  return m;
+}
+
+}  // namespace aotrack::flare

@@ -1,0 +1,149 @@
+#include "flare/image_direction.h"
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "core/angles.h"
+#include "core/camera.h"
+
+namespace aotrack::flare {
+
+double window_score(const std::vector<FlareCandidate>& cands, const Eigen::Vector2d& c,
+                    double alpha_rad, double half_width_px) {
+  const double s = std::sin(alpha_rad);
+  const double co = std::cos(alpha_rad);
+  double score = 0.0;
+  for (const auto& k : cands) {
+    if (k.reject != RejectReason::kNone) continue;
+    const double r = (s * (k.centre_px.x() - c.x()) + co * (k.centre_px.y() - c.y())) /
+                     half_width_px;
+    if (std::abs(r) <= 1.0) score += k.weight * (1.0 - r * r);
+  }
+  return score;
+}
+
+double sweep_best(const std::vector<FlareCandidate>& cands, const Eigen::Vector2d& c,
+                  double from_rad, double to_rad, double step_rad, double half_width_px,
+                  double* best_score) {
+  double best = core::wrap_line_angle(from_rad);
+  double best_s = -1.0;
+  const int n = std::max(1, static_cast<int>(std::floor((to_rad - from_rad) / step_rad)) + 1);
+  for (int i = 0; i < n; ++i) {
+    const double a = from_rad + i * step_rad;
+    const double sc = window_score(cands, c, a, half_width_px);
+    if (sc > best_s) {
+      best_s = sc;
+      best = core::wrap_line_angle(a);
+    }
+  }
+  if (best_score != nullptr) *best_score = std::max(0.0, best_s);
+  return best;
+}
+
+std::optional<SunBlob> find_sun_blob(const cv::Mat& small, double scale, int saturation,
+                                     double min_area_px, SunBlobBuffers& buf) {
+  // Saturated pixels, padded by one unsaturated pixel so that the image border counts as an
+  // edge for the distance transform.
+  cv::compare(small, saturation, buf.sat, cv::CMP_GE);
+  cv::copyMakeBorder(buf.sat, buf.mask, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(0));
+  const cv::Mat& mask_buf = buf.mask;
+  const cv::Mat& labels_buf = buf.labels;
+  const cv::Mat& stats_buf = buf.stats;
+  const cv::Mat& centroids_buf = buf.centroids;
+  const int n =
+      cv::connectedComponentsWithStats(buf.mask, buf.labels, buf.stats, buf.centroids, 8, CV_32S);
+  if (n <= 1) return std::nullopt;
+  cv::distanceTransform(buf.mask, buf.dist, cv::DIST_L2, cv::DIST_MASK_3);
+  const cv::Mat& dist = buf.dist;
+  std::vector<float> inscribed(static_cast<std::size_t>(n), 0.0f);
+  for (int r = 0; r < mask_buf.rows; ++r) {
+    const int* l = labels_buf.ptr<int>(r);
+    const float* d = dist.ptr<float>(r);
+    for (int c = 0; c < mask_buf.cols; ++c) {
+      auto& v = inscribed[static_cast<std::size_t>(l[c])];
+      v = std::max(v, d[c]);
+    }
+  }
+  std::optional<SunBlob> best;
+  double best_inscribed = 0.0;
+  for (int k = 1; k < n; ++k) {
+    const int* st = stats_buf.ptr<int>(k);
+    const double area = st[cv::CC_STAT_AREA] * scale * scale;
+    if (area < min_area_px) continue;
+    // A solid disc: its inscribed radius is close to the radius of a disc of its area (sun
+    // spikes and a cut at the image edge lower it to ~0.75). Sun glint on water and bright
+    // cloud are ragged: 0.3-0.55 on the AOT frames.
+    const double equiv = std::sqrt(st[cv::CC_STAT_AREA] / core::kPi);
+    const double ins = inscribed[static_cast<std::size_t>(k)];
+    if (ins < 0.65 * equiv || ins <= best_inscribed) continue;
+    best_inscribed = ins;
+    const double* cen = centroids_buf.ptr<double>(k);
+    SunBlob b;
+    b.centre_px = {(cen[0] - 1.0) * scale + 0.5 * (scale - 1.0),
+                   (cen[1] - 1.0) * scale + 0.5 * (scale - 1.0)};
+    b.area_px = area;
+    b.radius_px = std::sqrt(area / core::kPi);
+    best = b;
+  }
+  return best;
+}
+
+DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen::Vector2d& c,
+                                               const FlareConfig& cfg, double window_width_px) {
+  DirectionEstimate est;
+  const int k = cfg.fallback_downsample;
+  if (k > 1) {
+    cv::resize(image, small_, cv::Size(image.cols / k, image.rows / k), 0, 0, cv::INTER_AREA);
+  } else {
+    small_ = image;
+  }
+  const CandidateParams p = CandidateParams::from_config(cfg, image.cols);
+  // The sun at 1/(4k): averaging 16 k^2 pixels keeps the solid saturated disk saturated but not
+  // sun glint on water or bright cloud texture, whose saturated pixels are scattered.
+  // (Two halvings: OpenCV's area resize is much faster for a factor of 2 than of 4.)
+  cv::resize(small_, mid_, cv::Size(small_.cols / 2, small_.rows / 2), 0, 0, cv::INTER_AREA);
+  cv::resize(mid_, tiny_, cv::Size(mid_.cols / 2, mid_.rows / 2), 0, 0, cv::INTER_AREA);
+  est.sun = find_sun_blob(tiny_, static_cast<double>(small_.cols) / tiny_.cols * k,
+                          p.saturation, p.sun_disk_min_area, sun_buf_);
+  extractor_.extract_image(small_, k, p, cands_, exclusions_, cfg.max_elongation);
+  const double margin = cfg.scaled(cfg.blooming_margin_px, image.cols);
+  for (auto& cand : cands_) {
+    if (cand.reject != RejectReason::kNone) continue;
+    if (est.sun && (cand.centre_px - est.sun->centre_px).norm() <=
+                       cfg.sun_exclusion_factor * est.sun->radius_px + margin) {
+      cand.reject = RejectReason::kSunDisk;
+      continue;
+    }
+    for (const auto& d : exclusions_) {
+      if ((cand.centre_px - d.centre_px).norm() <= d.radius_px + margin) {
+        cand.reject = RejectReason::kBlooming;
+        break;
+      }
+    }
+  }
+  reject_clutter(cands_, cfg.scaled(cfg.clutter_radius_px, image.cols), cfg.clutter_max_neighbours);
+  for (const auto& cand : cands_) est.candidates += cand.reject == RejectReason::kNone ? 1 : 0;
+
+  const double half = 0.5 * window_width_px;
+  const double coarse = core::deg2rad(cfg.coarse_step_deg);
+  const double fine = core::deg2rad(cfg.fine_step_deg);
+  double score = 0.0;
+  double best = 0.0;
+  if (est.sun && (est.sun->centre_px - c).norm() > 2.0 * half) {
+    const double a_sun = core::alpha_of_pixel(est.sun->centre_px, c.x(), c.y());
+    const double range = core::deg2rad(cfg.sun_prior_range_deg);
+    best = sweep_best(cands_, c, a_sun - range, a_sun + range, fine, half, &score);
+    if (score <= 0.0) best = a_sun;
+    est.found = true;
+    est.used_sun_prior = true;
+  } else {
+    best = sweep_best(cands_, c, 0.0, core::kPi - 1e-9, coarse, half, &score);
+    best = sweep_best(cands_, c, best - coarse, best + coarse, fine, half, &score);
+    est.found = score > 0.0;
+  }
+  est.alpha_rad = best;
+  est.score = score;
+  return est;
+}
+
+}  // namespace aotrack::flare

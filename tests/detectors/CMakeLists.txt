@@ -1,0 +1,7 @@
+aotrack_add_test(detectors_strip_morphology_test SOURCES strip_morphology_test.cpp
+                 LIBS aotrack_detectors)
+aotrack_add_test(detectors_morphological_detector_test SOURCES morphological_detector_test.cpp
+                 LIBS aotrack_detectors)
+aotrack_add_test(detectors_block_warp_test SOURCES block_warp_test.cpp LIBS aotrack_detectors)
+aotrack_add_test(detectors_differencing_detector_test SOURCES differencing_detector_test.cpp
+                 LIBS aotrack_detectors)

@@ -1,0 +1,180 @@
+// The lens flare stage on synthetic frames with a known line (issue 5 acceptance): convergence
+// from initial errors of several degrees, rejection of blooming and the sun disk, and the
+// image-only fallback without meta.
+#include "flare/flare_detector.h"
+
+#include <gtest/gtest.h>
+
+#include "core/angles.h"
+#include "tests/flare/synthetic_flare_frame.h"
+
+namespace aotrack::flare {
+namespace {
+
+using core::deg2rad;
+using core::rad2deg;
+
+double alpha_error_deg(const FlareResult& r, const test::SyntheticScene& s) {
+  return rad2deg(core::line_angle_diff(r.alpha_rad, s.alpha_rad));
+}
+
+FlareDetector make_detector(bool declare_unverified = true) {
+  FlareConfig cfg;
+  cfg.declare_unverified = declare_unverified;
+  auto d = FlareDetector::create(cfg);
+  EXPECT_TRUE(d.ok());
+  return std::move(d).value();
+}
+
+TEST(FlareDetector, RejectsAnInvalidConfigNamingTheKey) {
+  FlareConfig cfg;
+  cfg.window_width_px = -1;
+  cfg.threshold_block_px = 40;
+  auto d = FlareDetector::create(cfg);
+  ASSERT_FALSE(d.ok());
+  EXPECT_NE(d.error().message.find("window_width_px"), std::string::npos);
+  EXPECT_NE(d.error().message.find("threshold_block_px"), std::string::npos);
+}
+
+TEST(FlareDetector, RejectsAWrongImageTypeOrSize) {
+  test::SyntheticScene s;
+  s.width = 640;
+  s.height = 480;
+  auto det = make_detector();
+  const cv::Mat colour(480, 640, CV_8UC3, cv::Scalar::all(0));
+  EXPECT_FALSE(det.detect(colour, s.camera(), std::nullopt, nullptr).ok());
+  const cv::Mat small(240, 320, CV_8UC1, cv::Scalar::all(0));
+  EXPECT_FALSE(det.detect(small, s.camera(), std::nullopt, nullptr).ok());
+}
+
+TEST(FlareDetector, SunBasedLineOnTargetConvergesAtOnce) {
+  test::SyntheticScene s;
+  s.ghosts = test::ghost_chain();
+  const cv::Mat img = test::render_scene(s);
+  auto det = make_detector();
+  auto r = det.detect(img, s.camera(), test::sun_with_error(s, 0.0), nullptr);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->method, FlareMethod::kSun);
+  EXPECT_TRUE(r->converged);
+  EXPECT_EQ(r->iterations, 1);
+  EXPECT_LT(alpha_error_deg(*r, s), 0.3);
+  // Every ghost is reported, each within 2 px of where it was drawn.
+  ASSERT_EQ(r->flares.size(), s.ghosts.size());
+  for (const auto& g : s.ghosts) {
+    double best = 1e9;
+    for (const auto& f : r->flares) best = std::min(best, (f.centre_px - s.ghost_px(g)).norm());
+    EXPECT_LT(best, 2.0) << "ghost at m = " << g.m;
+  }
+  EXPECT_EQ(r->mask.discs.size(), r->flares.size());
+  for (const auto& g : s.ghosts) EXPECT_TRUE(r->mask.contains(s.ghost_px(g)));
+}
+
+TEST(FlareDetector, RefinementConvergesFromInitialErrorsOfSeveralDegrees) {
+  auto det = make_detector();
+  for (double alpha_true : {20.0, 63.0, 101.0, 148.0}) {
+    test::SyntheticScene s;
+    s.alpha_rad = deg2rad(alpha_true);
+    s.ghosts = test::ghost_chain();
+    s.seed = static_cast<unsigned>(alpha_true);
+    const cv::Mat img = test::render_scene(s);
+    for (double err : {-4.0, -2.5, 2.5, 4.0}) {
+      auto r = det.detect(img, s.camera(), test::sun_with_error(s, deg2rad(err)), nullptr);
+      ASSERT_TRUE(r.ok());
+      EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_initial_rad, s.alpha_rad)),
+                  std::abs(err), 1e-6);
+      EXPECT_TRUE(r->converged) << "alpha " << alpha_true << " error " << err;
+      EXPECT_GE(r->iterations, 2) << "an error of " << err << " deg needs a refinement step";
+      EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true << " error " << err;
+    }
+  }
+}
+
+TEST(FlareDetector, ReportsNotConvergedWithoutCandidates) {
+  test::SyntheticScene s;  // no ghosts
+  s.width = 1648;
+  s.height = 1236;
+  s.sun_distance_px = 1000;
+  const cv::Mat img = test::render_scene(s);
+  auto det = make_detector();
+  auto r = det.detect(img, s.camera(), test::sun_with_error(s, deg2rad(2.0)), nullptr);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->converged);
+  EXPECT_TRUE(r->flares.empty());
+  EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_rad, r->alpha_initial_rad)), 0.0, 1e-9);
+}
+
+TEST(FlareDetector, RejectsBloomingAndTheSunDisk) {
+  test::SyntheticScene s;
+  s.alpha_rad = deg2rad(50.0);
+  s.sun_distance_px = 900.0;  // sun in the image, upper right
+  s.sun_disk_radius_px = 70.0;
+  s.ghosts = {{-0.3, 12, 40}, {-0.6, 16, 35}, {-0.9, 10, 45}, {0.45, 14, 40}};
+  // Blooming: a large saturated smear across the line, beyond the last ghost on the far side.
+  const Eigen::Vector2d bloom = s.c() + 1.2 * (s.c() - s.sun_px());
+  const Eigen::Vector2d across(std::sin(s.alpha_rad), std::cos(s.alpha_rad));
+  for (double t : {-90.0, -30.0, 30.0, 90.0}) s.blobs.push_back({bloom + t * across, 45.0, 300.0});
+  const cv::Mat img = test::render_scene(s);
+  auto det = make_detector();
+  for (const bool with_meta : {true, false}) {
+    auto r = with_meta ? det.detect(img, s.camera(), test::sun_with_error(s, deg2rad(1.5)), nullptr)
+                       : det.detect(img, s.camera(), std::nullopt, nullptr);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->method, with_meta ? FlareMethod::kSun : FlareMethod::kSunInFrame);
+    EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "meta " << with_meta;
+    for (const auto& f : r->flares) {
+      EXPECT_GT((f.centre_px - s.sun_px()).norm(), s.sun_disk_radius_px * 1.6)
+          << "a flare declared on the sun disk at " << f.centre_px.transpose();
+      EXPECT_GT((f.centre_px - bloom).norm(), 140.0)
+          << "a flare declared on the blooming at " << f.centre_px.transpose();
+    }
+    EXPECT_EQ(r->flares.size(), s.ghosts.size()) << "meta " << with_meta;
+    ASSERT_TRUE(r->sun_px.has_value());
+    EXPECT_LT((*r->sun_px - s.sun_px()).norm(), with_meta ? 40.0 : 5.0);
+    EXPECT_GT(r->sun_radius_px, 0.5 * s.sun_disk_radius_px);
+  }
+}
+
+TEST(FlareDetector, FallbackFindsTheLineWithoutMeta) {
+  auto det = make_detector();
+  for (double alpha_true : {8.0, 47.0, 92.0, 133.0, 171.0}) {
+    test::SyntheticScene s;
+    s.width = 1648;
+    s.height = 1236;
+    s.alpha_rad = deg2rad(alpha_true);
+    s.sun_distance_px = 1300;  // outside the frame: no sun blob
+    s.ghosts = test::ghost_chain(0.6);
+    s.seed = 7 + static_cast<unsigned>(alpha_true);
+    // Two isolated bright spots off the line (e.g. a lit roof): they must not win the sweep.
+    s.blobs.push_back({s.c() + Eigen::Vector2d(-500, 400), 7, 45});
+    s.blobs.push_back({s.c() + Eigen::Vector2d(450, 420), 6, 45});
+    const cv::Mat img = test::render_scene(s);
+    auto r = det.detect(img, s.camera(), std::nullopt, nullptr);
+    ASSERT_TRUE(r.ok());
+    EXPECT_EQ(r->method, FlareMethod::kImage);
+    EXPECT_TRUE(r->converged);
+    EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true;
+    EXPECT_FALSE(r->sun_px.has_value());
+  }
+}
+
+TEST(FlareDetector, ProcessesOnlyTheWindowOnTheSunPath) {
+  // A bright ghost far outside the window changes nothing on the sun path.
+  test::SyntheticScene s;
+  s.width = 1648;
+  s.height = 1236;
+  s.sun_distance_px = 1000;
+  s.ghosts = test::ghost_chain(0.6);
+  const cv::Mat a = test::render_scene(s);
+  s.blobs.push_back({s.c() + 400.0 * Eigen::Vector2d(std::sin(s.alpha_rad), std::cos(s.alpha_rad)),
+                     10, 80});
+  const cv::Mat b = test::render_scene(s);
+  auto det = make_detector();
+  auto ra = det.detect(a, s.camera(), test::sun_with_error(s, 0.0), nullptr);
+  auto rb = det.detect(b, s.camera(), test::sun_with_error(s, 0.0), nullptr);
+  ASSERT_TRUE(ra.ok() && rb.ok());
+  EXPECT_DOUBLE_EQ(ra->alpha_rad, rb->alpha_rad);
+  EXPECT_EQ(ra->candidates.size(), rb->candidates.size());
+}
+
+}  // namespace
+}  // namespace aotrack::flare

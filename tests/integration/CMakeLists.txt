@@ -1,0 +1,3 @@
+aotrack_add_test(integration_replay_pipeline_test SOURCES replay_pipeline_test.cpp
+                 LIBS nlohmann_json::nlohmann_json)
+add_dependencies(integration_replay_pipeline_test aotrack)

@@ -1,0 +1,6 @@
+aotrack_add_test(sim_scenario_yaml_test SOURCES scenario_yaml_test.cpp LIBS aotrack_sim)
+aotrack_add_test(sim_trajectory_test SOURCES trajectory_test.cpp LIBS aotrack_sim)
+aotrack_add_test(sim_geometry_test SOURCES geometry_test.cpp LIBS aotrack_sim aotrack_terrain)
+aotrack_add_test(sim_determinism_test SOURCES determinism_test.cpp LIBS aotrack_sim)
+aotrack_add_test(sim_cli_test SOURCES sim_cli_test.cpp LIBS)
+add_dependencies(sim_cli_test aotrack)

@@ -1,0 +1,151 @@
+#include <gtest/gtest.h>
+
+#include "scene.h"
+#include "tracking/bearing.h"
+#include "tracking/tracker.h"
+
+namespace aotrack::tracking {
+namespace {
+
+using test::detection_at;
+using test::frame_input;
+using test::kFrameNs;
+using test::kT0;
+using test::make_camera;
+using test::meta_at;
+using test::ownship_at;
+using test::pixel_of;
+
+TrackingConfig small_config() {
+  TrackingConfig c;
+  c.lifecycle.confirm_m = 3;
+  c.lifecycle.confirm_n = 5;
+  c.lifecycle.tentative_max_misses = 2;
+  c.lifecycle.coast_max_s = 0.45;
+  return c;
+}
+
+struct Script {
+  core::CameraModel cam = make_camera();
+  Eigen::Vector3d target = ned_from_azel(core::deg2rad(5.0), core::deg2rad(2.0));
+  // Frame k of a level ownship; the target is detected when `seen`.
+  TrackerInput frame(int k, bool seen) const {
+    const core::FrameMeta m = meta_at(kT0 + k * kFrameNs, {}, ownship_at(0.1 * k));
+    std::vector<core::Detection> d;
+    if (seen) d.push_back(detection_at(cam, pixel_of(cam, m, target)));
+    return frame_input(k, m, cam, d);
+  }
+};
+
+const TrackReport* find(const TrackerOutput& o, std::int64_t id) {
+  for (const auto& t : o.tracks) {
+    if (t.id == id) return &t;
+  }
+  return nullptr;
+}
+
+TEST(Lifecycle, TentativeConfirmedCoastingDeleted) {
+  Tracker tracker(small_config());
+  Script s;
+  std::vector<TrackerOutput> out;
+  // Hits at 0, 1, miss at 2, hit at 3 -> 3 of the last 4 frames: confirmed at frame 3.
+  const bool seen[] = {true, true, false, true, true, false, false, false, false, false, false};
+  for (int k = 0; k < 11; ++k) {
+    auto r = tracker.process(s.frame(k, seen[k]));
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    out.push_back(*r);
+  }
+  ASSERT_EQ(out[0].tracks.size(), 1u);
+  const std::int64_t id = out[0].tracks[0].id;
+  EXPECT_EQ(find(out[0], id)->status, TrackStatus::kTentative);
+  EXPECT_EQ(find(out[2], id)->status, TrackStatus::kTentative);
+  EXPECT_FALSE(find(out[2], id)->valid);
+  EXPECT_EQ(find(out[3], id)->status, TrackStatus::kConfirmed);
+  EXPECT_TRUE(find(out[3], id)->valid);
+  EXPECT_TRUE(find(out[3], id)->pixel_measured);
+  // Misses from frame 5: coasting, still valid, pixel predicted.
+  EXPECT_EQ(find(out[5], id)->status, TrackStatus::kCoasting);
+  EXPECT_TRUE(find(out[5], id)->valid);
+  EXPECT_FALSE(find(out[5], id)->pixel_measured);
+  ASSERT_TRUE(find(out[5], id)->pixel.has_value());
+  EXPECT_LT((*find(out[5], id)->pixel - pixel_of(s.cam, s.frame(5, true).meta, s.target)).norm(),
+            0.5);
+  // Last hit at frame 4: coasting 0.4 s at frame 8, deleted at frame 9 (0.5 s > 0.45 s), and
+  // reported once as deleted.
+  EXPECT_EQ(find(out[8], id)->status, TrackStatus::kCoasting);
+  EXPECT_EQ(find(out[9], id)->status, TrackStatus::kDeleted);
+  EXPECT_EQ(find(out[10], id), nullptr);
+  EXPECT_EQ(find(out[4], id)->hits, 4);
+}
+
+TEST(Lifecycle, TentativeTrackDiesAfterConsecutiveMisses) {
+  Tracker tracker(small_config());
+  Script s;
+  ASSERT_TRUE(tracker.process(s.frame(0, true)).ok());
+  auto r1 = tracker.process(s.frame(1, false));
+  ASSERT_TRUE(r1.ok());
+  EXPECT_EQ(r1->tracks.at(0).status, TrackStatus::kTentative);
+  auto r2 = tracker.process(s.frame(2, false));
+  ASSERT_TRUE(r2.ok());
+  EXPECT_EQ(r2->tracks.at(0).status, TrackStatus::kDeleted);
+  EXPECT_EQ(r2->stats.deleted_tracks, 1);
+  EXPECT_TRUE(tracker.tracks().empty());
+}
+
+TEST(Lifecycle, TwoTargetsKeepTheirIdsAndTimeMustIncrease) {
+  Tracker tracker(small_config());
+  Script s;
+  const Eigen::Vector3d other = ned_from_azel(core::deg2rad(-4.0), core::deg2rad(0.5));
+  std::int64_t id_a = -1, id_b = -1;
+  for (int k = 0; k < 20; ++k) {
+    TrackerInput in = s.frame(k, true);
+    // The second target moves 0.3 deg/s in azimuth.
+    const Eigen::Vector3d b = ned_from_azel(core::deg2rad(-4.0 + 0.03 * k), core::deg2rad(0.5));
+    in.cameras[0].detections.push_back(detection_at(s.cam, pixel_of(s.cam, in.meta, b)));
+    (void)other;
+    auto r = tracker.process(in);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r->tracks.size(), 2u) << "frame " << k;
+    for (const auto& t : r->tracks) {
+      const bool is_a = angle_between(t.bearing_ned, s.target) < 1e-3;
+      if (k == 0) (is_a ? id_a : id_b) = t.id;
+      EXPECT_EQ(t.id, is_a ? id_a : id_b);
+    }
+  }
+  EXPECT_NE(id_a, id_b);
+  // The moving target's rate is estimated (0.03 deg per 0.1 s = 0.3 deg/s in azimuth).
+  auto last = tracker.process(s.frame(20, true));
+  ASSERT_TRUE(last.ok());
+  const TrackReport* b = find(*last, id_b);
+  ASSERT_NE(b, nullptr);
+  ASSERT_TRUE(b->azimuth_rate_rps);
+  EXPECT_NEAR(core::rad2deg(*b->azimuth_rate_rps), 0.3, 0.05);
+  // Same time again: refused, nothing changes.
+  const auto before = tracker.tracks().size();
+  EXPECT_FALSE(tracker.process(s.frame(20, true)).ok());
+  EXPECT_EQ(tracker.tracks().size(), before);
+}
+
+TEST(Lifecycle, FramesWithoutAttitudeUseNoDetections) {
+  Tracker tracker(small_config());
+  Script s;
+  TrackerInput in = s.frame(0, true);
+  in.meta.attitude_valid = false;
+  auto r = tracker.process(in);
+  ASSERT_TRUE(r.ok());
+  EXPECT_TRUE(r->tracks.empty());
+  EXPECT_FALSE(r->stats.attitude_valid);
+}
+
+TEST(Lifecycle, InvalidConfigIsRefusedWithTheKey) {
+  TrackingConfig c;
+  c.lifecycle.confirm_m = 9;
+  c.lifecycle.confirm_n = 5;
+  const auto e = c.validate();
+  ASSERT_FALSE(e.empty());
+  EXPECT_NE(e[0].find("lifecycle.confirm_m"), std::string::npos);
+  EXPECT_THROW(Tracker{c}, std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace aotrack::tracking

@@ -1,0 +1,21 @@
+# tracking: detection fusion, multi-target tracker in stabilised bearing space, false-track filters.
+add_library(aotrack_tracking
+  bearing.cpp
+  bearing_filter.cpp
+  hungarian.cpp
+  association.cpp
+  tracking_config.cpp
+  measurement_noise.cpp
+  fusion.cpp
+  track.cpp
+  filter_geometry.cpp
+  static_filter.cpp
+  flare_filter.cpp
+  ground_filter.cpp
+  tracker.cpp
+  track_json.cpp
+  dtm_terrain_query.cpp
+)
+target_link_libraries(aotrack_tracking
+  PUBLIC aotrack_core aotrack_flare aotrack_terrain nlohmann_json::nlohmann_json
+  PRIVATE aotrack_warnings)

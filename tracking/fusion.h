@@ -1,0 +1,38 @@
+#pragma once
+// Detection fusion for one frame (the paper's "detection fusion" step).
+//
+// 1. Within each camera, detections of both detectors (and fragments of one blob) whose
+//    sub-pixel centroids are closer than cluster_radius_px are one object (single linkage).
+//    The object's centroid and camera ray are the score-weighted means, its size and contrast
+//    the largest, its polarity that of the strongest detection, its score the strongest score
+//    of each detector added in quadrature.
+// 2. Each object's ray goes into NED through the frame's attitude (R_NB R_BC), with the
+//    covariance of tracking/measurement_noise.h.
+// 3. Objects of different cameras whose NED rays are closer than cross_camera_radius_mrad are
+//    one object seen in the overlap of two fields of view: the strongest view becomes the
+//    primary (its ray and covariance are kept), the others are kept as extra views.
+// Each view is tested against its camera's flare mask (when the frame has a flare result).
+// Pure function of its inputs; thread-safe.
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "tracking/measurement.h"
+#include "tracking/tracker_input.h"
+#include "tracking/tracking_config.h"
+
+namespace aotrack::tracking {
+
+struct FusionStats {
+  int detections = 0;          // input detections, all cameras
+  int rejected_rays = 0;       // detections whose pixel the camera model could not invert
+  int camera_objects = 0;      // objects after step 1, all cameras
+  int cross_camera_merges = 0; // objects merged in step 3
+};
+
+// R_BN: the frame's attitude (NED -> body).
+std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& cameras,
+                                         const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
+                                         const NoiseConfig& noise, FusionStats* stats = nullptr);
+
+}  // namespace aotrack::tracking

@@ -1,0 +1,43 @@
+#pragma once
+// A fused measurement: one object seen in one frame, after the detections of both detectors (and
+// of cameras with overlapping fields of view) were merged. Its bearing is a unit ray in NED.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "core/detection.h"
+
+namespace aotrack::tracking {
+
+// Bit of Measurement::detectors for a detector.
+constexpr std::uint8_t detector_bit(core::DetectorId d) {
+  return static_cast<std::uint8_t>(1u << static_cast<unsigned>(d));
+}
+
+// Where the object was seen in one camera.
+struct MeasurementView {
+  int camera = 0;                     // index into TrackerInput::cameras
+  Eigen::Vector2d pixel{0, 0};        // fused centroid [px]
+  bool in_flare_mask = false;         // inside that camera's flare mask
+};
+
+struct Measurement {
+  Eigen::Vector3d ray_ned{1, 0, 0};               // unit bearing, NED
+  Eigen::Matrix3d cov_ned = Eigen::Matrix3d::Zero();  // bearing covariance (rank 2) [rad^2]
+  std::vector<MeasurementView> views;  // views[0] is the primary (strongest) view
+  double size_px = 0.0;                // largest detection size [px]
+  double contrast = 0.0;               // largest contrast [DN]
+  core::Polarity polarity = core::Polarity::kDark;  // of the strongest detection
+  // Combined score: the strongest detection's score of each detector, added in quadrature
+  // (independent evidence); dimensionless.
+  double score = 0.0;
+  std::uint8_t detectors = 0;  // detector_bit() of every detector that contributed
+  int detection_count = 0;     // detections merged
+
+  const MeasurementView& primary() const { return views.front(); }
+  // True when any view lies inside its camera's flare mask.
+  bool in_flare_mask() const;
+};
+
+}  // namespace aotrack::tracking

@@ -1,0 +1,473 @@
+#include "tracking/tracker.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+#include "core/angles.h"
+#include "core/geodesy.h"
+#include "tracking/association.h"
+#include "tracking/bearing.h"
+#include "tracking/filter_geometry.h"
+#include "tracking/flare_filter.h"
+#include "tracking/fusion.h"
+#include "tracking/ground_filter.h"
+#include "tracking/measurement.h"
+#include "tracking/static_filter.h"
+#include "tracking/terrain_query.h"
+
+namespace aotrack::tracking {
+namespace {
+
+std::string join_errors(const std::vector<std::string>& errors) {
+  std::string s = "invalid tracking configuration: ";
+  for (std::size_t i = 0; i < errors.size(); ++i) s += (i ? "; " : "") + errors[i];
+  return s;
+}
+
+double seconds(core::UtcNs dt) { return static_cast<double>(dt) * 1e-9; }
+
+// Rank for the duplicate rule: the larger one is kept.
+int keep_rank(const Track& t) {
+  if (t.rejected()) return 0;
+  return t.ever_confirmed ? 2 : 1;
+}
+
+}  // namespace
+
+Tracker::Tracker(const TrackingConfig& config, std::shared_ptr<TerrainQuery> terrain)
+    : config_(config), terrain_(std::move(terrain)) {
+  if (const auto errors = config_.validate(); !errors.empty()) {
+    throw std::invalid_argument(join_errors(errors));
+  }
+}
+
+int Tracker::camera_slot(const std::string& id, const core::CameraModel& model) {
+  for (std::size_t i = 0; i < camera_ids_.size(); ++i) {
+    if (camera_ids_[i] == id) {
+      camera_models_[i] = model;
+      return static_cast<int>(i);
+    }
+  }
+  camera_ids_.push_back(id);
+  camera_models_.push_back(model);
+  return static_cast<int>(camera_ids_.size() - 1);
+}
+
+core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
+  if (started_ && frame.utc_ns <= last_utc_) {
+    return core::Error{"tracker: frame " + std::to_string(frame.frame_index) + " at utc_ns " +
+                       std::to_string(frame.utc_ns) + " is not after the previous frame (" +
+                       std::to_string(last_utc_) + ")"};
+  }
+  const LifecycleConfig& life = config_.lifecycle;
+  const double dt = started_ ? seconds(frame.utc_ns - last_utc_) : 0.0;
+  const double accel = core::deg2rad(config_.noise.accel_sigma_dps2);
+  const double q = accel * accel;  // density over 1 s
+  TrackerOutput out;
+  out.frame_index = frame.frame_index;
+  out.utc_ns = frame.utc_ns;
+  TrackerFrameStats& st = out.stats;
+
+  for (Track& t : tracks_) {
+    t.filter.predict(dt, q);
+    ++t.age_frames;
+    t.hit_bits <<= 1;
+    t.hit_this_frame = false;
+    t.associated_this_frame = false;
+  }
+
+  std::vector<int> slots;
+  for (const CameraDetections& c : frame.cameras) {
+    slots.push_back(camera_slot(c.camera_id, c.camera));
+    st.detections += static_cast<int>(c.detections.size());
+  }
+  std::vector<Measurement> meas;
+  Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
+  st.attitude_valid = frame.meta.attitude_valid;
+  if (frame.meta.attitude_valid) {
+    R_BN = frame.meta.q_BN.normalized().toRotationMatrix();
+    meas = fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise);
+  }
+  st.measurements = static_cast<int>(meas.size());
+  const bool lff = config_.flare_filter.enabled;
+  std::vector<char> masked(meas.size(), 0);
+  for (std::size_t j = 0; j < meas.size(); ++j) {
+    masked[j] = lff && meas[j].in_flare_mask();
+    st.masked_measurements += masked[j];
+  }
+
+  // Gating.
+  const int nt = static_cast<int>(tracks_.size());
+  const int nm = static_cast<int>(meas.size());
+  const double max_residual = core::deg2rad(config_.gating.max_residual_deg);
+  std::vector<GateEntry> gates(static_cast<std::size_t>(nt * nm));
+  std::vector<char> gated_by_any(meas.size(), 0);
+  // Frame camera index of each registry slot (-1: not in this frame).
+  std::vector<int> frame_camera(camera_ids_.size(), -1);
+  for (std::size_t c = 0; c < slots.size(); ++c) frame_camera[static_cast<std::size_t>(slots[c])] = static_cast<int>(c);
+  const double art_gate = config_.gating.artifact_gate_px;
+  for (int i = 0; i < nt; ++i) {
+    const Track& t = tracks_[static_cast<std::size_t>(i)];
+    const std::optional<ArtifactPrediction> art =
+        frame.meta.attitude_valid ? predict_artifact(t, frame, frame_camera, R_BN) : std::nullopt;
+    for (int j = 0; j < nm; ++j) {
+      GateEntry& g = gates[static_cast<std::size_t>(i * nm + j)];
+      if (art) {
+        // Gate in the image against the artifact's own motion model.
+        for (const MeasurementView& v : meas[j].views) {
+          if (v.camera != art->frame_camera) continue;
+          const double dist = (v.pixel - art->pixel).norm();
+          if (dist <= art_gate) {
+            g.feasible = true;
+            g.mahalanobis2 = config_.gating.gate_chi2 * (dist / art_gate) * (dist / art_gate);
+          }
+        }
+      } else {
+        const Innovation in = t.filter.innovation(meas[j].ray_ned, meas[j].cov_ned);
+        g.mahalanobis2 = in.mahalanobis2;
+        g.feasible = in.mahalanobis2 <= config_.gating.gate_chi2 &&
+                     in.residual.norm() <= max_residual;
+      }
+      if (g.feasible) gated_by_any[j] = 1;
+    }
+  }
+  const AssociationResult asg = global_nearest_neighbour(gates, nt, nm, config_.gating.gate_chi2);
+
+  const core::Geodetic ownship = frame.meta.position;
+  const Eigen::Vector3d ownship_ecef = core::ecef_from_geodetic(ownship);
+  auto make_record = [&](const Measurement& m, bool is_masked) {
+    HitRecord r;
+    r.frame_index = frame.frame_index;
+    r.utc_ns = frame.utc_ns;
+    const MeasurementView& v = m.primary();
+    const CameraDetections& cam = frame.cameras[static_cast<std::size_t>(v.camera)];
+    r.camera_slot = slots[static_cast<std::size_t>(v.camera)];
+    r.pixel = v.pixel;
+    r.ray_ned = m.ray_ned;
+    r.R_CN = cam.camera.R_CB() * R_BN;
+    r.masked = is_masked;
+    r.nav_valid = frame.meta.nav_valid;
+    r.ownship = ownship;
+    r.ownship_ecef = ownship_ecef;
+    if (cam.flare) {
+      const FlareLineGeometry g = flare_line_geometry(*cam.flare, cam.camera);
+      r.has_flare = true;
+      r.flare_c = g.c;
+      r.flare_s = g.s;
+      r.flare_alpha_rad = g.alpha_rad;
+    }
+    return r;
+  };
+  auto remember = [&](Track& t, HitRecord r) {
+    t.history.push_back(std::move(r));
+    while (static_cast<int>(t.history.size()) > config_.history_hits) t.history.pop_front();
+  };
+  auto take_attributes = [](Track& t, const Measurement& m, int slot) {
+    t.last_camera_slot = slot;
+    t.last_pixel = m.primary().pixel;
+    t.score = t.hits <= 1 ? m.score : 0.7 * t.score + 0.3 * m.score;
+    t.size_px = m.size_px;
+    t.contrast = m.contrast;
+    t.polarity = m.polarity;
+    t.detectors |= m.detectors;
+  };
+
+  for (int i = 0; i < nt; ++i) {
+    Track& t = tracks_[static_cast<std::size_t>(i)];
+    const int j = asg.measurement_of_track[static_cast<std::size_t>(i)];
+    if (j < 0) {
+      ++t.consecutive_misses;
+      continue;
+    }
+    const Measurement& m = meas[static_cast<std::size_t>(j)];
+    ++st.associated;
+    t.associated_this_frame = true;
+    HitRecord rec = make_record(m, masked[static_cast<std::size_t>(j)] != 0);
+    if (rec.masked) {
+      ++t.masked;
+      ++t.consecutive_misses;
+    } else {
+      if (t.artifact.kind != RejectReason::kNone) {
+        // The artifact's model gates it; the bearing filter only reports the last measurement.
+        t.filter = BearingFilter(m.ray_ned, m.cov_ned,
+                                 core::deg2rad(config_.noise.initial_rate_sigma_dps));
+      } else {
+        t.last_mahalanobis2 = t.filter.update(m.ray_ned, m.cov_ned).mahalanobis2;
+      }
+      ++t.hits;
+      t.hit_bits |= 1u;
+      t.hit_this_frame = true;
+      t.consecutive_misses = 0;
+      t.last_hit_utc = frame.utc_ns;
+      take_attributes(t, m, rec.camera_slot);
+    }
+    remember(t, std::move(rec));
+  }
+
+  // New tentative tracks.
+  for (int j = 0; j < nm; ++j) {
+    if (asg.track_of_measurement[static_cast<std::size_t>(j)] >= 0) continue;
+    if (masked[static_cast<std::size_t>(j)] || gated_by_any[static_cast<std::size_t>(j)]) continue;
+    const Measurement& m = meas[static_cast<std::size_t>(j)];
+    Track t;
+    t.id = next_id_++;
+    t.filter = BearingFilter(m.ray_ned, m.cov_ned,
+                             core::deg2rad(config_.noise.initial_rate_sigma_dps));
+    t.first_frame = frame.frame_index;
+    t.first_utc = frame.utc_ns;
+    t.last_hit_utc = frame.utc_ns;
+    t.age_frames = 1;
+    t.hits = 1;
+    t.hit_bits = 1u;
+    t.hit_this_frame = true;
+    t.associated_this_frame = true;
+    HitRecord rec = make_record(m, false);
+    take_attributes(t, m, rec.camera_slot);
+    remember(t, std::move(rec));
+    tracks_.push_back(std::move(t));
+    ++st.new_tracks;
+  }
+
+  // Lifecycle.
+  const std::uint64_t window =
+      life.confirm_n >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << life.confirm_n) - 1);
+  const double max_sigma = core::deg2rad(life.max_bearing_sigma_deg);
+  for (Track& t : tracks_) {
+    if (t.status == TrackStatus::kDeleted) continue;
+    if (t.status == TrackStatus::kTentative) {
+      if (std::popcount(t.hit_bits & window) >= life.confirm_m) {
+        t.status = TrackStatus::kConfirmed;
+        t.ever_confirmed = true;
+      } else if (t.consecutive_misses >= life.tentative_max_misses ||
+                 t.age_frames >= life.confirm_n) {
+        t.status = TrackStatus::kDeleted;
+      }
+    } else if (t.hit_this_frame) {
+      t.status = TrackStatus::kConfirmed;
+    } else {
+      t.status = TrackStatus::kCoasting;
+      if (seconds(frame.utc_ns - t.last_hit_utc) > life.coast_max_s) {
+        t.status = TrackStatus::kDeleted;
+      }
+    }
+    if (t.status != TrackStatus::kDeleted && t.artifact.kind == RejectReason::kNone &&
+        t.filter.bearing_sigma_max_rad() > max_sigma) {
+      t.status = TrackStatus::kDeleted;
+    }
+  }
+
+  // Duplicates: the worse of two tracks that stay together is deleted.
+  if (life.duplicate_radius_mrad > 0) {
+    const double radius = life.duplicate_radius_mrad * 1e-3;
+    std::vector<char> near(tracks_.size(), 0);
+    for (std::size_t a = 0; a < tracks_.size(); ++a) {
+      if (tracks_[a].status == TrackStatus::kDeleted) continue;
+      for (std::size_t b = a + 1; b < tracks_.size(); ++b) {
+        if (tracks_[b].status == TrackStatus::kDeleted) continue;
+        if (angle_between(tracks_[a].filter.bearing(), tracks_[b].filter.bearing()) > radius) {
+          continue;
+        }
+        // tracks_ is in creation order: a is older. Keep the better, then the older.
+        const std::size_t worse = keep_rank(tracks_[b]) <= keep_rank(tracks_[a]) ? b : a;
+        near[worse] = 1;
+      }
+    }
+    for (std::size_t k = 0; k < tracks_.size(); ++k) {
+      Track& t = tracks_[k];
+      t.duplicate_frames = near[k] ? t.duplicate_frames + 1 : 0;
+      if (t.status != TrackStatus::kDeleted && t.duplicate_frames >= life.duplicate_frames) {
+        t.status = TrackStatus::kDeleted;
+      }
+    }
+  }
+
+  for (Track& t : tracks_) {
+    if (t.status != TrackStatus::kDeleted && t.associated_this_frame && !t.rejected()) {
+      run_filters(t, frame.frame_index);
+    }
+  }
+
+  for (const Track& t : tracks_) {
+    out.tracks.push_back(report(t, frame));
+    if (t.status == TrackStatus::kDeleted) ++st.deleted_tracks;
+  }
+  std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
+  started_ = true;
+  last_utc_ = frame.utc_ns;
+  return out;
+}
+
+void Tracker::run_filters(Track& t, std::int64_t frame_index) {
+  // The camera with the most recent records carries the image-space tests.
+  std::vector<int> count(camera_ids_.size(), 0);
+  for (const HitRecord& h : t.history) ++count[static_cast<std::size_t>(h.camera_slot)];
+  const int slot = static_cast<int>(std::max_element(count.begin(), count.end()) - count.begin());
+  std::vector<const HitRecord*> in_camera, with_flare;
+  for (const HitRecord& h : t.history) {
+    if (h.camera_slot != slot) continue;
+    in_camera.push_back(&h);
+    if (h.has_flare) with_flare.push_back(&h);
+  }
+  const core::CameraModel& camera = camera_models_[static_cast<std::size_t>(slot)];
+  auto reject = [&](RejectReason reason, std::string detail) {
+    t.rejection.reason = reason;
+    t.rejection.frame_index = frame_index;
+    t.rejection.detail = std::move(detail);
+  };
+  // The artifact models a rejected track follows from now on.
+  auto flare_model = [&]() {
+    std::vector<Eigen::Vector2d> px;
+    for (const HitRecord* h : with_flare) px.push_back(h->pixel);
+    const auto fit = fit_flare_line(with_flare, px);
+    if (!fit || fit->residual_px > config_.gating.artifact_gate_px) return false;
+    t.artifact.kind = RejectReason::kFlareMotion;
+    t.artifact.camera_slot = slot;
+    t.artifact.flare_m = fit->m;
+    t.artifact.flare_offset_px = fit->offset_px;
+    return true;
+  };
+  auto static_model = [&]() {
+    Eigen::Vector2d mean = Eigen::Vector2d::Zero();
+    for (const HitRecord* h : in_camera) mean += h->pixel;
+    t.artifact.kind = RejectReason::kStatic;
+    t.artifact.camera_slot = slot;
+    t.artifact.pixel = mean / static_cast<double>(in_camera.size());
+  };
+
+  const FlareFilterConfig& ff = config_.flare_filter;
+  if (ff.enabled) {
+    int n_masked = 0, n_recent = 0;
+    for (auto it = t.history.rbegin(); it != t.history.rend() && n_recent < ff.mask_window;
+         ++it, ++n_recent) {
+      n_masked += it->masked;
+    }
+    const double fraction = static_cast<double>(n_masked) / static_cast<double>(n_recent);
+    if (n_masked >= ff.mask_min_hits && fraction >= ff.mask_min_fraction) {
+      char buf[120];
+      std::snprintf(buf, sizeof buf, "%d of its last %d measurements in the flare mask", n_masked,
+                    n_recent);
+      reject(RejectReason::kFlareMask, buf);
+      if (!flare_model() && static_filter(in_camera, camera, config_.static_filter)
+                                    .artifact_residual <= config_.gating.artifact_gate_px) {
+        static_model();
+      }
+      return;
+    }
+    const FilterVerdict v = flare_filter(with_flare, camera, ff);
+    if (v.decision == Decision::kReject) {
+      reject(RejectReason::kFlareMotion, v.detail);
+      flare_model();
+      return;
+    }
+  }
+  if (config_.static_filter.enabled) {
+    const FilterVerdict v = static_filter(in_camera, camera, config_.static_filter);
+    if (v.decision == Decision::kReject) {
+      reject(RejectReason::kStatic, v.detail);
+      static_model();
+      return;
+    }
+  }
+  if (config_.ground_filter.enabled && terrain_) {
+    std::vector<HitRecord*> all;
+    for (HitRecord& h : t.history) all.push_back(&h);
+    const FilterVerdict v = ground_filter(all, *terrain_, config_.ground_filter);
+    if (v.decision == Decision::kReject) {
+      reject(RejectReason::kGround, v.detail);
+      Eigen::Vector3d g = Eigen::Vector3d::Zero();
+      int n = 0;
+      for (const HitRecord* h : all) {
+        if (h->ground == HitRecord::Ground::kHit) {
+          g += h->ground_ecef;
+          ++n;
+        }
+      }
+      t.artifact.kind = RejectReason::kGround;
+      t.artifact.camera_slot = slot;
+      t.artifact.ground_ecef = g / std::max(n, 1);
+      return;
+    }
+  }
+}
+
+std::optional<Tracker::ArtifactPrediction> Tracker::predict_artifact(
+    const Track& t, const TrackerInput& frame, const std::vector<int>& frame_camera,
+    const Eigen::Matrix3d& R_BN) const {
+  const ArtifactModel& a = t.artifact;
+  if (a.kind == RejectReason::kNone) return std::nullopt;
+  const int fc = frame_camera[static_cast<std::size_t>(a.camera_slot)];
+  if (fc < 0) return std::nullopt;
+  const CameraDetections& cam = frame.cameras[static_cast<std::size_t>(fc)];
+  ArtifactPrediction p;
+  p.frame_camera = fc;
+  switch (a.kind) {
+    case RejectReason::kStatic:
+      p.pixel = a.pixel;
+      return p;
+    case RejectReason::kFlareMotion:
+    case RejectReason::kFlareMask:
+      if (!cam.flare) return std::nullopt;
+      p.pixel = flare_model_pixel(flare_line_geometry(*cam.flare, cam.camera), a.flare_m,
+                                  a.flare_offset_px);
+      return p;
+    case RejectReason::kGround: {
+      if (!frame.meta.nav_valid) return std::nullopt;
+      const core::Geodetic& o = frame.meta.position;
+      const Eigen::Vector3d d =
+          core::R_NE(o.lat_rad, o.lon_rad) * (a.ground_ecef - core::ecef_from_geodetic(o));
+      const auto px = project_ned(cam.camera, cam.camera.R_CB() * R_BN, d.normalized());
+      if (!px) return std::nullopt;
+      p.pixel = *px;
+      return p;
+    }
+    case RejectReason::kNone:
+      break;
+  }
+  return std::nullopt;
+}
+
+TrackReport Tracker::report(const Track& t, const TrackerInput& frame) const {
+  TrackReport r;
+  r.frame_index = frame.frame_index;
+  r.utc_ns = frame.utc_ns;
+  r.id = t.id;
+  r.status = t.status;
+  r.valid = t.valid();
+  r.bearing_ned = t.filter.bearing();
+  r.rate_ned = t.filter.bearing_rate();
+  const AzEl ae = azel_from_ned(r.bearing_ned);
+  r.azimuth_rad = ae.azimuth_rad;
+  r.elevation_rad = ae.elevation_rad;
+  const AzElRates rates = azel_rates(r.bearing_ned, r.rate_ned);
+  r.azimuth_rate_rps = rates.azimuth_rate_rps;
+  r.elevation_rate_rps = rates.elevation_rate_rps;
+  r.sigma_rad = t.filter.bearing_sigma_max_rad();
+  const std::size_t slot = static_cast<std::size_t>(t.last_camera_slot);
+  r.camera_id = camera_ids_[slot];
+  if (t.hit_this_frame) {
+    r.pixel = t.last_pixel;
+    r.pixel_measured = true;
+  } else if (frame.meta.attitude_valid) {
+    const Eigen::Matrix3d R_CN =
+        camera_models_[slot].R_CB() * frame.meta.q_BN.normalized().toRotationMatrix();
+    r.pixel = project_ned(camera_models_[slot], R_CN, r.bearing_ned);
+  }
+  r.score = t.score;
+  r.size_px = t.size_px;
+  r.contrast = t.contrast;
+  r.polarity = t.polarity;
+  r.detectors = t.detectors;
+  r.age_frames = t.age_frames;
+  r.age_s = seconds(frame.utc_ns - t.first_utc);
+  r.hits = t.hits;
+  r.masked = t.masked;
+  r.consecutive_misses = t.consecutive_misses;
+  r.rejection = t.rejection;
+  return r;
+}
+
+}  // namespace aotrack::tracking

@@ -1,0 +1,79 @@
+#pragma once
+// The multi-target tracker in stabilised bearing space (the paper's tracking step, Fig. 12).
+//
+// Per frame, in order:
+//  1. predict every track to the frame's time (tracking/bearing_filter.h);
+//  2. fuse the detections (tracking/fusion.h) into NED measurements with the frame's attitude;
+//  3. gate by Mahalanobis distance and assign by global nearest neighbour (association.h);
+//  4. update the assigned tracks; a measurement inside the flare mask (lens flare filter on)
+//     updates no track and starts none, but is remembered by the track it was assigned to;
+//  5. start a tentative track from each measurement no track gated;
+//  6. lifecycle: tentative -> confirmed when confirm_m of the last confirm_n frames had a hit;
+//     tentative tracks are deleted after tentative_max_misses misses in a row or confirm_n
+//     frames without confirmation; confirmed -> coasting on a miss, back on a hit, deleted after
+//     coast_max_s without one; any track whose bearing sigma exceeds max_bearing_sigma_deg is
+//     deleted; of two tracks within duplicate_radius_mrad for duplicate_frames frames the
+//     younger is deleted;
+//  7. the false-track filters on each track that got a measurement: lens flare (mask and
+//     motion), static object, ground clutter (with a TerrainQuery); a rejection is final and
+//     keeps its reason, frame and figures, and the rejected track is still tracked (so its
+//     object does not spawn new tracks) but never valid.
+//
+// Threading: none of its own. Not thread-safe: one instance per stream of frames, fed in
+// increasing time from one thread. The terrain query is called from that thread.
+
+#include <Eigen/Core>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/result.h"
+#include "tracking/track.h"
+#include "tracking/track_report.h"
+#include "tracking/tracker_input.h"
+#include "tracking/tracking_config.h"
+
+namespace aotrack::tracking {
+
+class TerrainQuery;
+
+class Tracker {
+ public:
+  // Precondition: config.validate() is empty (a programmer error otherwise: throws
+  // std::invalid_argument). terrain may be null: the ground filter then never runs.
+  explicit Tracker(const TrackingConfig& config, std::shared_ptr<TerrainQuery> terrain = nullptr);
+
+  // Processes one frame. Fails (and changes nothing) when its time is not after the previous
+  // frame's.
+  core::Result<TrackerOutput> process(const TrackerInput& frame);
+
+  const TrackingConfig& config() const { return config_; }
+  const std::vector<Track>& tracks() const { return tracks_; }
+  // Camera ids seen so far, by registry slot.
+  const std::vector<std::string>& camera_ids() const { return camera_ids_; }
+
+ private:
+  struct ArtifactPrediction {
+    int frame_camera = 0;  // index into TrackerInput::cameras
+    Eigen::Vector2d pixel{0, 0};
+  };
+  int camera_slot(const std::string& id, const core::CameraModel& model);
+  std::optional<ArtifactPrediction> predict_artifact(const Track& t, const TrackerInput& frame,
+                                                     const std::vector<int>& frame_camera,
+                                                     const Eigen::Matrix3d& R_BN) const;
+  void run_filters(Track& t, std::int64_t frame_index);
+  TrackReport report(const Track& t, const TrackerInput& frame) const;
+
+  TrackingConfig config_;
+  std::shared_ptr<TerrainQuery> terrain_;
+  std::vector<Track> tracks_;
+  std::vector<std::string> camera_ids_;
+  std::vector<core::CameraModel> camera_models_;
+  std::int64_t next_id_ = 1;
+  bool started_ = false;
+  core::UtcNs last_utc_ = 0;
+};
+
+}  // namespace aotrack::tracking

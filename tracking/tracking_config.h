@@ -1,0 +1,130 @@
+#pragma once
+// Configuration of the tracking module: detection fusion, the bearing tracker (noise, gating,
+// lifecycle) and the false-track filters. Plain values with defaults for the paper's rig (two
+// 8 MP cameras, ~0.3 mrad/px, 10 Hz). Pixel values are pixels of the image the detectors ran on.
+// validate() names every violated constraint with its key, value and allowed range; the YAML
+// side (loading these from a file, rejecting unknown keys) lives in config/.
+
+#include <string>
+#include <vector>
+
+namespace aotrack::tracking {
+
+struct FusionConfig {
+  // Detections of one camera closer than this are one object (both detectors, or a blob split in
+  // two) [px].
+  double cluster_radius_px = 4.0;
+  // Fused detections of two cameras whose rays (NED) are closer than this angle are one object
+  // seen in the overlap of their fields of view [mrad].
+  double cross_camera_radius_mrad = 3.0;
+};
+
+struct NoiseConfig {
+  double pixel_sigma_px = 0.7;  // centroid noise of one detection, per image axis [px]
+  // Attitude uncertainty (roll, pitch, yaw of R_BN, 1 sigma, small-angle errors about the body
+  // axes), including the camera mount's [deg]. Added to every measurement's covariance.
+  double roll_sigma_deg = 0.03;
+  double pitch_sigma_deg = 0.03;
+  double yaw_sigma_deg = 0.05;
+  // Bearing acceleration noise (white angular acceleration, 1 sigma over 1 s) [deg/s^2]:
+  // the spectral density is q = sigma^2 * 1 s.
+  double accel_sigma_dps2 = 0.3;
+  // Standard deviation of the bearing rate of a new track, per axis [deg/s].
+  double initial_rate_sigma_dps = 1.5;
+};
+
+struct GatingConfig {
+  // Mahalanobis gate on the 2-dof innovation (chi^2; 13.82 = 99.9 %).
+  double gate_chi2 = 13.82;
+  // Hard cap on the residual angle whatever the covariance [deg].
+  double max_residual_deg = 1.5;
+  // A rejected track follows its artifact's own motion model (the fixed pixel of a lens spot,
+  // the flare-line position of a ghost, the ground point of clutter) instead of the bearing
+  // filter, so that the artifact keeps feeding that one track and spawns no new ones; a
+  // measurement is gated to it within this image distance of the model's prediction [px].
+  double artifact_gate_px = 8.0;
+};
+
+struct LifecycleConfig {
+  // Tentative -> confirmed when hits in the last confirm_n frames reach confirm_m.
+  int confirm_m = 5;
+  int confirm_n = 7;
+  // A tentative track with this many consecutive misses is deleted.
+  int tentative_max_misses = 2;
+  // A confirmed track coasts at most this long without a hit before it is deleted [s].
+  double coast_max_s = 1.5;
+  // Any track whose bearing standard deviation grows past this is deleted [deg].
+  double max_bearing_sigma_deg = 1.0;
+  // Two tracks closer than this angle for `duplicate_frames` frames in a row: the younger one is
+  // deleted [mrad].
+  double duplicate_radius_mrad = 2.0;
+  int duplicate_frames = 3;
+};
+
+struct StaticFilterConfig {
+  bool enabled = true;
+  int min_hits = 5;  // hits in one camera before the filter decides
+  // The track's pixel stays within this radius of its mean [px] ...
+  double max_image_spread_px = 1.5;
+  // ... while a world-fixed direction seen in the same frames would have moved at least this
+  // much in the image because the attitude changed [px] ...
+  double min_world_motion_px = 6.0;
+  // ... and at least this many times more than the track's own spread.
+  double min_motion_ratio = 4.0;
+};
+
+struct GroundFilterConfig {
+  bool enabled = true;
+  int min_hits = 5;
+  // Fraction of the hits whose ray must meet the terrain.
+  double min_terrain_fraction = 0.8;
+  // RMS angle between the measured rays and the directions to the one fixed ground point [mrad].
+  double max_residual_mrad = 1.2;
+  // The ownship must have moved enough that the directions to that ground point changed by at
+  // least this much (otherwise a fixed point and a far aircraft look alike) [mrad] ...
+  double min_parallax_mrad = 4.0;
+  // ... and the fixed-bearing hypothesis must leave at least this many times the residual of the
+  // fixed-ground-point one.
+  double min_parallax_ratio = 3.0;
+};
+
+struct FlareFilterConfig {
+  // The lens flare filter (LFF) as a whole: the flare mask and the flare-line motion test.
+  bool enabled = true;
+  // Measurements inside the flare mask update no track and start none. A track whose gated
+  // measurements were in the mask at least `mask_min_hits` times and for at least
+  // `mask_min_fraction` of its last `mask_window` measurements is rejected ("flare_mask").
+  int mask_min_hits = 3;
+  double mask_min_fraction = 0.5;
+  int mask_window = 10;
+  // Motion test ("flare_motion"): over the last hits in one camera (at least min_hits) the track
+  // stays on the flare line (|offset| <= max_line_offset_px) at a constant position along it
+  // (c + m (s - c), the constant-m fit leaving an RMS residual <= max_flare_residual_px) ...
+  int min_hits = 5;
+  double max_line_offset_px = 20.0;
+  double max_flare_residual_px = 2.5;
+  // ... while a fixed NED direction would have moved differently: the residual of that
+  // distant-object hypothesis is at least min_discrimination_px and at least min_residual_ratio
+  // times the flare fit's.
+  double min_discrimination_px = 2.0;
+  double min_residual_ratio = 3.0;
+};
+
+struct TrackingConfig {
+  FusionConfig fusion;
+  NoiseConfig noise;
+  GatingConfig gating;
+  LifecycleConfig lifecycle;
+  StaticFilterConfig static_filter;
+  GroundFilterConfig ground_filter;
+  FlareFilterConfig flare_filter;
+  // Measurements of a track kept for the filters (a ring buffer; >= every filter's min_hits).
+  // Longer windows see more parallax and attitude change (3 s at 10 Hz).
+  int history_hits = 30;
+
+  // Every violated constraint, each naming its key, the value and the allowed range; empty when
+  // valid.
+  std::vector<std::string> validate() const;
+};
+
+}  // namespace aotrack::tracking
