@@ -4,6 +4,8 @@
 BUILD_DIR ?= build
 BUILD_TYPE ?= Release
 JOBS ?= $(shell nproc)
+# Tests run one at a time: several write fixed names under the shared temp directory.
+TEST_JOBS ?= 1
 CMAKE_FLAGS ?=
 
 .PHONY: all deps build demo test bench asan tsan fuzz format tidy clean
@@ -19,11 +21,18 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
+# The demo: the sun and flare line for a built-in flight moment, then a short simulated head-on
+# encounter (rendered once, cached in out/) replayed through the daemon at real-time speed.
+DEMO_SEQ ?= out/demo-sequence
 demo: build
 	./$(BUILD_DIR)/bin/aotrack demo
+	test -f $(DEMO_SEQ)/sequence.yaml || ./$(BUILD_DIR)/bin/aotrack sim \
+	  tests/data/scenarios/short_headon.yaml --out $(DEMO_SEQ) --size 640x480 --camera left --overwrite
+	./$(BUILD_DIR)/bin/aotrack run --config config/aotrack.yaml --source replay:$(DEMO_SEQ) \
+	  --speed realtime --tracks $(DEMO_SEQ)/tracks.jsonl
 
 test: build
-	cd $(BUILD_DIR) && ctest --output-on-failure -j $(JOBS) --timeout 900
+	cd $(BUILD_DIR) && ctest --output-on-failure -j $(TEST_JOBS) --timeout 900
 
 bench: build
 	for b in $(BUILD_DIR)/bin/bench_*; do $$b --benchmark_repetitions=5 --benchmark_report_aggregates_only=true; done

@@ -102,14 +102,16 @@ BENCHMARK(BM_SkyMask8MP)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The amortised per-frame cost in flight: one camera at 10 Hz on an aircraft flying at 60 m/s
 // and 2500 m over the Swiss Plateau (heading 240 deg, as the G1000 flight), with the horizon
-// (0.1 deg) kept by a HorizonCache with its default re-use rule (recompute after moving
-// min(500 m, 2 mrad x nearest horizon distance)) and the 8 MP mask every frame.
+// kept by a HorizonCache (recompute after moving min(500 m, max_error x nearest horizon
+// distance); the default max_error is 2 mrad) and the 8 MP mask every frame.
 void BM_SkyMaskFlight(benchmark::State& state) {
   auto d = open_or_skip(state, kPlaces[0].file);
   if (!d) return;
   terrain::HorizonOptions o;
-  o.azimuth_step_rad = core::deg2rad(0.1);
-  terrain::HorizonCache cache(d, o);
+  o.azimuth_step_rad = core::deg2rad(state.range(0) / 1000.0);
+  terrain::HorizonCache::Reuse reuse;
+  reuse.max_error_rad = state.range(1) * 1e-6;
+  terrain::HorizonCache cache(d, o, reuse);
   auto masker = terrain::SkyMasker::create(
       core::CameraModel(core::Intrinsics::from_hfov(3296, 2472, core::deg2rad(60)),
                         core::R_CB_from_mount(core::EulerZYX{})));
@@ -133,7 +135,13 @@ void BM_SkyMaskFlight(benchmark::State& state) {
       static_cast<double>(frame) /
       static_cast<double>(std::max<std::uint64_t>(1, cache.recomputations()));
 }
-BENCHMARK(BM_SkyMaskFlight)->Unit(benchmark::kMillisecond)->Iterations(600);
+// Args: horizon azimuth step [millidegrees], re-use error bound max_error_rad [microradians].
+BENCHMARK(BM_SkyMaskFlight)
+    ->Args({100, 2000})
+    ->Args({250, 2000})
+    ->Args({100, 4000})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(600);
 
 void BM_HeightSampler(benchmark::State& state) {
   auto d = open_or_skip(state, kPlaces[1].file);

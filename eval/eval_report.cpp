@@ -1,5 +1,6 @@
 #include "eval/eval_report.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -65,6 +66,14 @@ json evaluation_to_json(const TrackEvaluation& ev, const EvalOptions& o) {
     r["frames_matched"] = i.frames_matched;
     r["max_range_in_view_m"] = opt(i.max_range_in_view_m);
     r["median_error_mrad"] = opt(i.median_error_mrad);
+    std::vector<std::pair<int, std::int64_t>> by;
+    for (const auto& [id, n] : i.matched_by) by.emplace_back(n, id);
+    std::sort(by.rbegin(), by.rend());
+    json mb = json::array();
+    for (std::size_t k = 0; k < by.size() && k < 10; ++k) {
+      mb.push_back({{"track_id", by[k].second}, {"frames", by[k].first}});
+    }
+    r["matched_by"] = mb;  // the ten tracks that matched it most
     intruders.push_back(r);
   }
   j["intruders"] = intruders;

@@ -104,6 +104,8 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
   std::vector<std::vector<std::vector<std::int64_t>>> matched_ids(
       ni, std::vector<std::vector<std::int64_t>>(truth.frames().size()));
   std::vector<FrameTruth> frame_truth(truth.frames().size());
+  // The first matching frame of every (intruder, track id).
+  std::vector<std::map<std::int64_t, FirstTrack>> first_match(ni);
   // CLEAR-MOT state.
   std::vector<std::optional<std::int64_t>> last_match(ni);
   double motp_sum = 0.0;
@@ -155,16 +157,15 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
           IntruderResult& ir = ev.intruders[i];
           ++ir.frames_matched;
           errors[i].push_back(a * 1e3);
-          if (!ir.first) {
-            FirstTrack ftk;
-            ftk.frame_index = f.frame_index;
-            ftk.utc_ns = f.utc_ns;
-            ftk.track_id = r.id;
-            ftk.distance_m = ft.rel[i]->range_m;
-            ftk.ttc_s = static_cast<double>(ir.cpa.utc_ns - f.utc_ns) * 1e-9;
-            ftk.error_mrad = a * 1e3;
-            ir.first = ftk;
-          }
+          ++ir.matched_by[r.id];
+          FirstTrack ftk;
+          ftk.frame_index = f.frame_index;
+          ftk.utc_ns = f.utc_ns;
+          ftk.track_id = r.id;
+          ftk.distance_m = ft.rel[i]->range_m;
+          ftk.ttc_s = static_cast<double>(ir.cpa.utc_ns - f.utc_ns) * 1e-9;
+          ftk.error_mrad = a * 1e3;
+          first_match[i].try_emplace(r.id, ftk);
         }
         if (a <= opt.false_positive_radius(ft.size_rad[i])) fp = false;
       }
@@ -243,7 +244,18 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
     }
   }
 
-  for (std::size_t i = 0; i < ni; ++i) ev.intruders[i].median_error_mrad = median(errors[i]);
+  // The first valid track of an intruder is the earliest match by a track that is on it: one
+  // matching it in at least explained_fraction of its own valid frames (a track that only
+  // passes by, or wanders through clutter, does not count).
+  for (std::size_t i = 0; i < ni; ++i) {
+    IntruderResult& ir = ev.intruders[i];
+    ir.median_error_mrad = median(errors[i]);
+    for (const auto& [id, ftk] : first_match[i]) {
+      const int valid = stats[id].valid;
+      if (ir.matched_by[id] < opt.explained_fraction * valid) continue;
+      if (!ir.first || ftk.frame_index < ir.first->frame_index) ir.first = ftk;
+    }
+  }
 
   // False tracks.
   for (const auto& [id, s] : stats) {

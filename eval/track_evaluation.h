@@ -46,6 +46,8 @@ struct EvalOptions {
   double false_positive_radius(double size_rad) const;
 };
 
+// The first valid track of an intruder: the earliest frame in which a valid track that is on
+// the intruder (matching it in at least explained_fraction of its own valid frames) matches it.
 struct FirstTrack {
   std::int64_t frame_index = 0;
   core::UtcNs utc_ns = 0;
@@ -63,6 +65,7 @@ struct IntruderResult {
   int frames_matched = 0;   // frames with a valid track matching it
   std::optional<double> max_range_in_view_m;
   std::optional<double> median_error_mrad;  // over the matched frames
+  std::map<std::int64_t, int> matched_by;   // frames matched, by track id
 };
 
 struct FalseTrack {

@@ -73,8 +73,11 @@ class FlareDetector {
   std::vector<WeightedPoint> points_;
 };
 
-// Draws the result on a copy of `image` scaled to `out_width` px wide (BGR): the window edges,
-// the final line, the sun, candidates by reject reason and the declared flares.
+// Draws the result on a copy of `image` scaled to `out_width` px wide (BGR, grey levels
+// quantised to 64 to keep PNGs small): the initial line (red), the window edges and final line
+// (green), the sun (orange), candidates by reject reason (yellow accepted, magenta blooming,
+// orange sun disk, light blue elongated, dark blue clutter, grey off the line) and the declared
+// flares (thick red).
 cv::Mat draw_flare_overlay(const cv::Mat& image, const FlareResult& r, int out_width);
 
 }  // namespace aotrack::flare

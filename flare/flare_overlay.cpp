@@ -34,6 +34,8 @@ cv::Mat draw_flare_overlay(const cv::Mat& image, const FlareResult& r, int out_w
   cv::Mat small;
   cv::resize(image, small, cv::Size(out_width, static_cast<int>(std::lround(image.rows * s))), 0,
              0, cv::INTER_AREA);
+  // 64 grey levels: invisible on a thumbnail, and it keeps the PNG small.
+  if (small.depth() == CV_8U) small &= cv::Scalar::all(0xFC);
   cv::Mat out;
   if (small.channels() == 1) {
     cv::cvtColor(small, out, cv::COLOR_GRAY2BGR);

@@ -13,7 +13,7 @@ namespace aotrack::terrain {
 namespace {
 
 constexpr double kRefractionRadius = 6371000.0;  // R in k s / (2 R) [m]
-constexpr double kNodeSpacing = 2000.0;          // path nodes along each ray [m]
+constexpr double kMinNodeSpacing = 2000.0;  // path nodes along each ray, at least [m]
 
 // Radii of curvature of the ellipsoid at a latitude: meridian M and prime vertical N [m].
 void radii(double lat, double* m, double* n) {
@@ -126,6 +126,10 @@ core::Result<HorizonProfile> compute_horizon(DtmSampler& sampler, const core::Ge
   const HorizonOptions& opt = prof.options;
   const double min_step = opt.min_step_m > 0 ? opt.min_step_m : 0.5 * dtm.min_post_spacing_m();
   const double k_over_2r = opt.refraction_k / (2.0 * kRefractionRadius);
+  // Nodes at least 8 samples apart: interpolating lat/lon linearly over a node interval L
+  // strays from the section by about L^2 / (8 R) (0.25 m at 3.6 km), far below a post.
+  const double node_spacing = std::max(kMinNodeSpacing, 8.0 * min_step);
+  const double inv_node_spacing = 1.0 / node_spacing;
   const double top_m = std::min(opt.max_terrain_m, dtm.max_height_m());
   const double r_bound = 6.4e6 / (1.0 - std::min(opt.refraction_k, 0.99));
   const double s_star =
@@ -148,7 +152,7 @@ core::Result<HorizonProfile> compute_horizon(DtmSampler& sampler, const core::Ge
     const double az = ray.azimuth_rad;
     const Eigen::Vector3d h_a = std::cos(az) * north + std::sin(az) * east;
     const double r_a = normal_section_radius(observer.lat_rad, az);
-    const double sag = kNodeSpacing * kNodeSpacing / (8.0 * r_a);
+    const double sag = node_spacing * node_spacing / (8.0 * r_a);
     detail::GeodeticMarch march(observer.lat_rad);
     auto make_node = [&](double s) {
       Node nd;
@@ -163,7 +167,7 @@ core::Result<HorizonProfile> compute_horizon(DtmSampler& sampler, const core::Ge
       return nd;
     };
     Node a = make_node(0.0);
-    Node b = make_node(kNodeSpacing);
+    Node b = make_node(node_spacing);
     double b_lon_unwrapped = b.lon;
     while (b_lon_unwrapped - a.lon > core::kPi) b_lon_unwrapped -= core::kTwoPi;
     while (b_lon_unwrapped - a.lon < -core::kPi) b_lon_unwrapped += core::kTwoPi;
@@ -179,12 +183,12 @@ core::Result<HorizonProfile> compute_horizon(DtmSampler& sampler, const core::Ge
     for (; s <= opt.max_range_m; s += std::max(min_step, s * opt.range_step_ratio)) {
       while (s > b.s) {
         a = b;
-        b = make_node(a.s + kNodeSpacing);
+        b = make_node(a.s + node_spacing);
         b_lon_unwrapped = b.lon;
         while (b_lon_unwrapped - a.lon > core::kPi) b_lon_unwrapped -= core::kTwoPi;
         while (b_lon_unwrapped - a.lon < -core::kPi) b_lon_unwrapped += core::kTwoPi;
       }
-      const double t = (s - a.s) / kNodeSpacing;
+      const double t = (s - a.s) * inv_node_spacing;
       const double lat = a.lat + t * (b.lat - a.lat);
       const double lon = a.lon + t * (b_lon_unwrapped - a.lon);
       const double lat_deg = core::rad2deg(lat);

@@ -5,10 +5,10 @@
 //
 // Geometry: each azimuth's ray follows the ellipsoid's normal section through the observer's
 // vertical in that azimuth, so every sample lies at exactly that azimuth as seen from the
-// observer. Sample points are exact WGS84 positions (surface point + height along the normal,
-// from nodes every 2 km and an arc-corrected interpolation between them: < 1 mm off), the
-// elevation angle is computed in ECEF against the observer's ellipsoid normal, so the earth's
-// curvature is in it exactly. Refraction with coefficient k raises a point at surface distance
+// observer. Sample points are WGS84 positions (surface point + height along the normal,
+// interpolated between exact nodes at least 2 km apart with the arc's sagitta restored: within
+// a few cm), and the elevation angle is computed in ECEF against the observer's ellipsoid
+// normal, so the earth's curvature is in it without approximation. Refraction with coefficient k raises a point at surface distance
 // s by k s / (2 R) in apparent elevation (R = 6371 km; the model in ray_terrain.h).
 //
 // Sampling: steps of max(min_step, s * range_step_ratio) along the ray (min_step defaults to

@@ -94,7 +94,9 @@ struct Track {
   double score = 0.0;      // exponential average of the measurement scores (weight 0.3)
   double size_px = 0.0;
   double contrast = 0.0;
-  core::Polarity polarity = core::Polarity::kDark;
+  core::Polarity polarity = core::Polarity::kDark;  // the majority of its hits
+  int dark_hits = 0;
+  int bright_hits = 0;
   std::uint8_t detectors = 0;  // detectors seen in any hit
   double last_mahalanobis2 = 0.0;
   Rejection rejection;

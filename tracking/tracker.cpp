@@ -131,6 +131,7 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
         g.mahalanobis2 = in.mahalanobis2;
         g.feasible = in.mahalanobis2 <= config_.gating.gate_chi2 &&
                      in.residual.norm() <= max_residual;
+        if (meas[j].polarity != t.polarity) g.mahalanobis2 += config_.gating.polarity_change_cost;
       }
       if (g.feasible) gated_by_any[j] = 1;
     }
@@ -172,7 +173,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     t.score = t.hits <= 1 ? m.score : 0.7 * t.score + 0.3 * m.score;
     t.size_px = m.size_px;
     t.contrast = m.contrast;
-    t.polarity = m.polarity;
+    (m.polarity == core::Polarity::kDark ? t.dark_hits : t.bright_hits) += 1;
+    t.polarity = t.dark_hits >= t.bright_hits ? core::Polarity::kDark : core::Polarity::kBright;
     t.detectors |= m.detectors;
   };
 

@@ -55,6 +55,7 @@ std::vector<std::string> TrackingConfig::validate() const {
   c.positive("gating.gate_chi2", gating.gate_chi2, 1000.0);
   c.positive("gating.max_residual_deg", gating.max_residual_deg, 45.0);
   c.positive("gating.artifact_gate_px", gating.artifact_gate_px, 1000.0);
+  c.range("gating.polarity_change_cost", gating.polarity_change_cost, 0.0, 1000.0);
   c.int_range("lifecycle.confirm_n", lifecycle.confirm_n, 1, 64);
   c.int_range("lifecycle.confirm_m", lifecycle.confirm_m, 1, 64);
   c.require(lifecycle.confirm_m <= lifecycle.confirm_n,

@@ -30,14 +30,19 @@ struct NoiseConfig {
   // the spectral density is q = sigma^2 * 1 s.
   double accel_sigma_dps2 = 0.3;
   // Standard deviation of the bearing rate of a new track, per axis [deg/s].
-  double initial_rate_sigma_dps = 1.5;
+  double initial_rate_sigma_dps = 1.0;
 };
 
 struct GatingConfig {
   // Mahalanobis gate on the 2-dof innovation (chi^2; 13.82 = 99.9 %).
   double gate_chi2 = 13.82;
-  // Hard cap on the residual angle whatever the covariance [deg].
-  double max_residual_deg = 1.5;
+  // Hard cap on the residual angle whatever the covariance [deg]: keeps a coasting track, whose
+  // covariance has grown, from wandering off along clutter.
+  double max_residual_deg = 0.5;
+  // Added to the assignment cost when a measurement's polarity (dark/bright) differs from the
+  // track's (the majority of its hits): an aircraft keeps its polarity, clutter around it
+  // (sunlit cloud puffs, flares) is mostly bright. 0 turns it off.
+  double polarity_change_cost = 4.0;
   // A rejected track follows its artifact's own motion model (the fixed pixel of a lens spot,
   // the flare-line position of a ghost, the ground point of clutter) instead of the bearing
   // filter, so that the artifact keeps feeding that one track and spawns no new ones; a

@@ -2,9 +2,11 @@
 // Test helper: runs a shell command and captures its stdout, stderr and exit code.
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -18,7 +20,10 @@ struct CommandOutput {
 };
 
 inline CommandOutput run_command(const std::string& cmd) {
-  const std::string err_path = ::testing::TempDir() + "aotrack_cmd_stderr.txt";
+  // A file of its own per call: ctest runs test processes in parallel.
+  std::string err_path = ::testing::TempDir() + "aotrack_cmd_stderr_XXXXXX";
+  const int fd = ::mkstemp(err_path.data());
+  if (fd >= 0) ::close(fd);
   CommandOutput r;
   FILE* p = ::popen((cmd + " 2>" + err_path).c_str(), "r");
   if (p == nullptr) return r;
@@ -31,6 +36,7 @@ inline CommandOutput run_command(const std::string& cmd) {
   std::stringstream ss;
   ss << e.rdbuf();
   r.err = ss.str();
+  std::remove(err_path.c_str());
   return r;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "tests/app/run_command.h"
 
@@ -28,10 +29,14 @@ std::string slurp(const fs::path& p) {
 
 class ReplayPipeline : public ::testing::Test {
  protected:
+  // ctest runs each test case as its own process, possibly in parallel: a directory per process.
   static void SetUpTestSuite() {
-    dir_ = fs::path(::testing::TempDir()) / "aotrack_replay_it";
+    dir_ = fs::path(::testing::TempDir()) / ("aotrack_replay_it_" + std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
+  }
+  static void TearDownTestSuite() { fs::remove_all(dir_); }
+  static void simulate() {
     const auto r = run_command(kBin + " sim " + (kSrc / "tests/data/scenarios/short_headon.yaml").string() +
                                " --out " + (dir_ / "seq").string() +
                                " --size 640x480 --camera left --quiet --overwrite");
@@ -56,6 +61,7 @@ bool ReplayPipeline::sim_ok_ = false;
 std::string ReplayPipeline::sim_err_;
 
 TEST_F(ReplayPipeline, ThreadedEqualsSequentialAndTracksTheIntruder) {
+  simulate();
   ASSERT_TRUE(sim_ok_) << sim_err_;
   int rc = 0;
   const std::string err_seq =
@@ -83,7 +89,6 @@ TEST_F(ReplayPipeline, ThreadedEqualsSequentialAndTracksTheIntruder) {
 }
 
 TEST_F(ReplayPipeline, BadConfigAndSourceAreUsageErrors) {
-  ASSERT_TRUE(sim_ok_) << sim_err_;
   const fs::path bad = dir_ / "bad.yaml";
   std::ofstream(bad) << "cameras:\n  - id: nose\n    file: " << (kSrc / "config/cameras/nose_pod_8mp.yaml").string()
                      << "\npipeline:\n  deadline_ms: 0\n";
