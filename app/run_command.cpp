@@ -332,7 +332,9 @@ int run(const RunArgs& a) {
         if (it == set_of_row.end()) break;  // beyond --max-frames
         if (cfg.source->speed == 0) {
           // As fast as possible: wait for room instead of dropping.
-          while (pipeline.report().input_depth >= pcfg.input_queue_capacity) std::this_thread::yield();
+          while (pipeline.report().input_depth >= pcfg.input_queue_capacity) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));  // leave the cores to the stages
+          }
         }
         pipeline.submit(chain.make_set(it->second), wall, e.index);
         ++frames_submitted;
