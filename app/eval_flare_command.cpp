@@ -2,6 +2,7 @@
 
 #include <iostream>
 #include <memory>
+#include <opencv2/core/utility.hpp>
 #include <string>
 #include <vector>
 
@@ -44,6 +45,8 @@ std::function<std::optional<int>()> add_eval_flare_subcommand(CLI::App& eval_cmd
     for (const auto& s : *seqs) o->sequences.emplace_back(s);
     o->out_dir = *out;
     o->intruder_check = !*no_check;
+    // The stage runs on one core in the pipeline; measure its cost the same way.
+    cv::setNumThreads(1);
     if (!*quiet) o->progress = [](const std::string& s) { std::cerr << "  " << s << '\n'; };
     if (const auto e = o->validate(); !e.empty()) return usage_error("eval flare", e.front());
     auto r = eval::run_flare_evaluation(*o);

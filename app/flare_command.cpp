@@ -6,9 +6,8 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
-#include <optional>
-
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
 
 #include "app/command.h"
 #include "app/flare_json.h"
@@ -141,12 +140,12 @@ CommandAction add_flare_command(CLI::App& app) {
   cmd->add_option("--pitch", o->pitch_deg, "Ownship pitch [deg]")->check(CLI::Range(-90.0, 90.0));
   cmd->add_option("--yaw", o->yaw_deg, "Ownship true heading [deg]")
       ->check(CLI::Range(-360.0, 360.0));
-  for (auto [flag, ref, what] :
-       {std::tuple{"--mount-roll", &o->mount_roll_deg, "roll"},
-        std::tuple{"--mount-pitch", &o->mount_pitch_deg, "pitch"},
-        std::tuple{"--mount-yaw", &o->mount_yaw_deg, "yaw"}}) {
-    cmd->add_option(flag, *ref, std::string("Without --camera: camera mount ") + what +
-                                    " against the body [deg]")
+  for (auto [flag, ref, what] : {std::tuple{"--mount-roll", &o->mount_roll_deg, "roll"},
+                                 std::tuple{"--mount-pitch", &o->mount_pitch_deg, "pitch"},
+                                 std::tuple{"--mount-yaw", &o->mount_yaw_deg, "yaw"}}) {
+    cmd->add_option(
+           flag, *ref,
+           std::string("Without --camera: camera mount ") + what + " against the body [deg]")
         ->check(CLI::Range(-180.0, 180.0))
         ->capture_default_str()
         ->excludes(cam);

@@ -96,9 +96,8 @@ void BM_FlareAot(benchmark::State& state, const char* name, bool image_path) {
     return;
   }
   auto det = make_detector();
-  const core::CameraModel cam(
-      core::Intrinsics::from_hfov(img.cols, img.rows, core::deg2rad(67.8)),
-      Eigen::Matrix3d::Identity());
+  const core::CameraModel cam(core::Intrinsics::from_hfov(img.cols, img.rows, core::deg2rad(67.8)),
+                              Eigen::Matrix3d::Identity());
   const auto first = det.detect(img, cam, std::nullopt, nullptr);
   int iterations = 0;
   int frames = 0;
@@ -113,7 +112,8 @@ void BM_FlareAot(benchmark::State& state, const char* name, bool image_path) {
   state.counters["passes"] = static_cast<double>(iterations) / std::max(1, frames);
 }
 BENCHMARK_CAPTURE(BM_FlareAot, sun_heli_a_image, "sun_heli_a", true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_FlareAot, sun_heli_a_refine, "sun_heli_a", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_FlareAot, sun_heli_a_refine, "sun_heli_a", false)
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlareAot, sun_coast_image, "sun_coast", true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlareAot, sun_coast_refine, "sun_coast", false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_FlareAot, mountains_image, "mountains", true)->Unit(benchmark::kMillisecond);

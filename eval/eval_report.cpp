@@ -50,12 +50,10 @@ json evaluation_to_json(const TrackEvaluation& ev, const EvalOptions& o) {
     json r;
     r["id"] = i.id;
     if (i.first) {
-      r["first_valid_track"] = {{"frame", i.first->frame_index},
-                                {"utc", core::format_utc(i.first->utc_ns)},
-                                {"track_id", i.first->track_id},
-                                {"distance_m", i.first->distance_m},
-                                {"ttc_s", i.first->ttc_s},
-                                {"error_mrad", i.first->error_mrad}};
+      r["first_valid_track"] = {
+          {"frame", i.first->frame_index}, {"utc", core::format_utc(i.first->utc_ns)},
+          {"track_id", i.first->track_id}, {"distance_m", i.first->distance_m},
+          {"ttc_s", i.first->ttc_s},       {"error_mrad", i.first->error_mrad}};
     } else {
       r["first_valid_track"] = nullptr;
     }
@@ -79,15 +77,15 @@ json evaluation_to_json(const TrackEvaluation& ev, const EvalOptions& o) {
   j["intruders"] = intruders;
   json ft = json::array();
   for (const auto& t : ev.false_tracks) {
-    ft.push_back({{"id", t.id},
-                  {"first_valid_frame", t.first_valid_frame},
-                  {"last_valid_frame", t.last_valid_frame},
-                  {"valid_frames", t.valid_frames},
-                  {"matched_frames", t.matched_frames},
-                  {"cause", t.cause},
-                  {"camera", t.camera},
-                  {"later_rejection", t.later_rejection.empty() ? json(nullptr)
-                                                                : json(t.later_rejection)}});
+    ft.push_back(
+        {{"id", t.id},
+         {"first_valid_frame", t.first_valid_frame},
+         {"last_valid_frame", t.last_valid_frame},
+         {"valid_frames", t.valid_frames},
+         {"matched_frames", t.matched_frames},
+         {"cause", t.cause},
+         {"camera", t.camera},
+         {"later_rejection", t.later_rejection.empty() ? json(nullptr) : json(t.later_rejection)}});
   }
   j["false_tracks"] = {{"count", ev.false_tracks.size()},
                        {"flare", ev.flare_false_tracks},
@@ -129,7 +127,8 @@ json evaluation_to_json(const TrackEvaluation& ev, const EvalOptions& o) {
 std::string evaluation_to_markdown(const TrackEvaluation& ev) {
   std::ostringstream s;
   s << "### " << ev.sequence << "\n\n";
-  s << "| intruder | first valid track: distance | TTC | frame | track | CPA range | frames in view "
+  s << "| intruder | first valid track: distance | TTC | frame | track | CPA range | frames in "
+       "view "
        "| frames tracked |\n|---|---|---|---|---|---|---|---|\n";
   for (const auto& i : ev.intruders) {
     s << "| " << i.id << " | ";

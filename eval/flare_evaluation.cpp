@@ -4,13 +4,13 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <fstream>
 #include <map>
 #include <memory>
+#include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <sstream>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "capture/frame_reader.h"
 #include "config/sequence_loader.h"
@@ -63,8 +63,7 @@ core::Result<LoadedFlareSequence> load_flare_sequence(const fs::path& dir) {
   if (!seq) return core::Error{dir.string() + ": " + seq.error().message};
   LoadedFlareSequence out;
   out.seq = std::move(seq).value();
-  out.name = out.seq.description.name.empty() ? dir.filename().string()
-                                               : out.seq.description.name;
+  out.name = out.seq.description.name.empty() ? dir.filename().string() : out.seq.description.name;
   const core::TruthSpec std_paths = core::standard_truth_paths();
   const core::TruthSpec& t = out.seq.description.truth;
   const fs::path flare_path = out.seq.resolve(t.flare.empty() ? std_paths.flare : t.flare);
@@ -105,12 +104,14 @@ class Frames {
       const core::CameraSpec* spec = s.description.find_camera(camera);
       if (spec == nullptr) return core::Error{seqs_[seq].name + ": no camera " + camera};
       auto ts = s.timestamps.find(camera);
-      if (ts == s.timestamps.end()) return core::Error{seqs_[seq].name + ": no frames of " + camera};
+      if (ts == s.timestamps.end())
+        return core::Error{seqs_[seq].name + ": no frames of " + camera};
       auto r = capture::FrameReader::open(s.dir, *spec, ts->second, core::FrameDepth::k8);
       if (!r) return core::Error{seqs_[seq].name + ": " + r.error().message};
       Entry e;
       e.reader = std::move(r).value();
-      for (std::size_t row = 0; row < ts->second.size(); ++row) e.rows[ts->second[row].frame_index] = row;
+      for (std::size_t row = 0; row < ts->second.size(); ++row)
+        e.rows[ts->second[row].frame_index] = row;
       it = readers_.emplace(key, std::move(e)).first;
     }
     auto row = it->second.rows.find(index);
@@ -129,6 +130,14 @@ class Frames {
   const std::vector<LoadedFlareSequence>& seqs_;
   std::map<std::pair<std::size_t, std::string>, Entry> readers_;
 };
+
+// CPU time of the calling thread [ms]: the stage's cost without the time other processes on a
+// shared machine take from it (the evaluation runs OpenCV on one thread, see the command).
+double thread_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e3 * static_cast<double>(ts.tv_sec) + 1e-6 * static_cast<double>(ts.tv_nsec);
+}
 
 double quantile(const std::vector<double>& sorted, double q) {
   if (sorted.empty()) return 0.0;
@@ -151,8 +160,12 @@ ErrorStats stats_of(const std::vector<double>& v, int converged) {
 }
 
 nlohmann::json stats_json(const ErrorStats& s) {
-  return {{"n", s.n},        {"median", s.median}, {"q25", s.q25},
-          {"q75", s.q75},    {"q95", s.q95},       {"max", s.max},
+  return {{"n", s.n},
+          {"median", s.median},
+          {"q25", s.q25},
+          {"q75", s.q75},
+          {"q95", s.q95},
+          {"max", s.max},
           {"converged_fraction", s.converged_fraction}};
 }
 
@@ -225,12 +238,13 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
     chosen = all;
   } else {
     for (int k = 0; k < opt.max_frames; ++k) {
-      chosen.push_back(all[static_cast<std::size_t>(
-          (static_cast<double>(k) + 0.5) * all.size() / opt.max_frames)]);
+      chosen.push_back(all[static_cast<std::size_t>((static_cast<double>(k) + 0.5) * all.size() /
+                                                    opt.max_frames)]);
     }
   }
-  if (chosen.empty()) return core::Error{"no frame with >= " + std::to_string(opt.min_ghosts) +
-                                         " ghosts in the given sequences"};
+  if (chosen.empty())
+    return core::Error{"no frame with >= " + std::to_string(opt.min_ghosts) +
+                       " ghosts in the given sequences"};
 
   // One detector per window width; the reference one (120 px) serves the other sweeps.
   flare::FlareConfig base;
@@ -251,10 +265,10 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   std::vector<Samples> width_s(opt.widths_px.size());
   std::map<std::string, std::vector<Samples>> sweep_s;
   const std::vector<std::pair<std::string, const std::vector<double>*>> sweep_defs = {
-      {"time", &opt.time_offsets_min},         {"date", &opt.date_offsets_days},
-      {"latitude", &opt.position_offsets_km},  {"longitude", &opt.position_offsets_km},
-      {"altitude", &opt.altitude_offsets_m},   {"roll", &opt.attitude_offsets_deg},
-      {"pitch", &opt.attitude_offsets_deg},    {"yaw", &opt.attitude_offsets_deg}};
+      {"time", &opt.time_offsets_min},        {"date", &opt.date_offsets_days},
+      {"latitude", &opt.position_offsets_km}, {"longitude", &opt.position_offsets_km},
+      {"altitude", &opt.altitude_offsets_m},  {"roll", &opt.attitude_offsets_deg},
+      {"pitch", &opt.attitude_offsets_deg},   {"yaw", &opt.attitude_offsets_deg}};
   for (const auto& [name, xs] : sweep_defs) sweep_s[name].resize(xs->size());
   std::vector<double> sun_err, image_err, sun_ms, image_ms;
   int sun_conv = 0, image_conv = 0;
@@ -290,17 +304,23 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
     };
     for (std::size_t k = 0; k < by_width.size(); ++k) run(by_width[k], in, width_s[k]);
     {
-      auto r = det.detect(*img, cam, predict(in, cam), nullptr);
+      const flare::SunInCamera sun = predict(in, cam);
+      const double c0 = thread_cpu_ms();
+      auto r = det.detect(*img, cam, sun, nullptr);
+      const double c1 = thread_cpu_ms();
+      auto ri = det.detect(*img, cam, std::nullopt, nullptr);
+      const double c2 = thread_cpu_ms();
       if (r) {
         sun_err.push_back(err_of(r->alpha_rad));
-        sun_ms.push_back(r->time_ms);
+        sun_ms.push_back(c1 - c0);
         sun_conv += r->converged ? 1 : 0;
       }
-      auto ri = det.detect(*img, cam, std::nullopt, nullptr);
       if (ri) {
         image_err.push_back(err_of(ri->alpha_rad));
-        image_ms.push_back(ri->time_ms);
+        image_ms.push_back(c2 - c1);
         image_conv += ri->converged ? 1 : 0;
+        (ri->method == flare::FlareMethod::kSunInFrame ? res.image_used_sun_blob
+                                                       : res.image_sweep_only) += 1;
       }
     }
     for (const auto& [name, xs] : sweep_defs) {
@@ -310,7 +330,8 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
         SunInputs s = in;
         if (name == "time") s.t += static_cast<core::UtcNs>(std::llround(x * 60.0 * 1e9));
         if (name == "date") s.t += static_cast<core::UtcNs>(std::llround(x * 86400.0 * 1e9));
-        if (name == "latitude") s.obs.lat_deg = std::clamp(s.obs.lat_deg + x / kKmPerDegLat, -90.0, 90.0);
+        if (name == "latitude")
+          s.obs.lat_deg = std::clamp(s.obs.lat_deg + x / kKmPerDegLat, -90.0, 90.0);
         if (name == "longitude") {
           s.obs.lon_deg = core::wrap_180(
               s.obs.lon_deg + x / (kKmPerDegLat * std::cos(core::deg2rad(in.obs.lat_deg))));
@@ -324,7 +345,8 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
     }
     ++done;
     if (done % 25 == 0 || done == static_cast<int>(chosen.size())) {
-      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+      const double el =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
       say("flare frames " + std::to_string(done) + "/" + std::to_string(chosen.size()) + ", " +
           fmt(el, 0) + " s");
     }
@@ -338,8 +360,8 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   }
   res.sweeps.push_back(width);
   const std::map<std::string, std::string> units = {
-      {"time", "min"}, {"date", "days"}, {"latitude", "km"}, {"longitude", "km"},
-      {"altitude", "m"}, {"roll", "deg"}, {"pitch", "deg"}, {"yaw", "deg"}};
+      {"time", "min"},   {"date", "days"}, {"latitude", "km"}, {"longitude", "km"},
+      {"altitude", "m"}, {"roll", "deg"},  {"pitch", "deg"},   {"yaw", "deg"}};
   for (const auto& [name, xs] : sweep_defs) {
     Sweep s{name, units.at(name), {}};
     for (std::size_t k = 0; k < xs->size(); ++k) {
@@ -430,10 +452,14 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
         "the measured (or perturbed) meta alone, \"final\" after the window / candidates / fit "
         "refinement. w in pixels at the paper's 3296 px width (scaled to the frames).\n\n";
   md << "## Sun-based against image-based (Fig. 9), w = 120\n\n";
+  md << "Image-based runs that found the sun blob (sun_in_frame): " << res.image_used_sun_blob
+     << ", sweep only: " << res.image_sweep_only
+     << ". Cost = CPU time of the stage on one "
+        "thread [ms per frame].\n\n";
   md << "| method | n | median | q25 | q75 | q95 | max | converged | median ms | q95 ms |\n";
   md << "|---|---|---|---|---|---|---|---|---|---|\n";
-  md << "| sun | " << res.sun.n << " | " << fmt(res.sun.median) << " | " << fmt(res.sun.q25) << " | "
-     << fmt(res.sun.q75) << " | " << fmt(res.sun.q95) << " | " << fmt(res.sun.max) << " | "
+  md << "| sun | " << res.sun.n << " | " << fmt(res.sun.median) << " | " << fmt(res.sun.q25)
+     << " | " << fmt(res.sun.q75) << " | " << fmt(res.sun.q95) << " | " << fmt(res.sun.max) << " | "
      << fmt(100 * res.sun.converged_fraction, 0) << " % | " << fmt(res.sun_ms_median) << " | "
      << fmt(res.sun_ms_q95) << " |\n";
   md << "| image | " << res.image.n << " | " << fmt(res.image.median) << " | " << fmt(res.image.q25)
@@ -442,12 +468,13 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
      << " | " << fmt(res.image_ms_q95) << " |\n\n";
   for (const auto& s : res.sweeps) {
     md << "## " << s.name << " (" << s.unit << ")\n\n";
-    md << "| " << s.name << " | n | initial median | initial q95 | final median | final q25 | "
+    md << "| " << s.name
+       << " | n | initial median | initial q95 | final median | final q25 | "
           "final q75 | final q95 | converged |\n|---|---|---|---|---|---|---|---|---|\n";
     for (const auto& p : s.points) {
       md << "| " << tick(p.x) << " | " << p.final.n << " | " << fmt(p.initial.median) << " | "
-         << fmt(p.initial.q95) << " | " << fmt(p.final.median) << " | " << fmt(p.final.q25)
-         << " | " << fmt(p.final.q75) << " | " << fmt(p.final.q95) << " | "
+         << fmt(p.initial.q95) << " | " << fmt(p.final.median) << " | " << fmt(p.final.q25) << " | "
+         << fmt(p.final.q75) << " | " << fmt(p.final.q95) << " | "
          << fmt(100 * p.final.converged_fraction, 0) << " % |\n";
     }
     md << "\n";
@@ -456,14 +483,15 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   md << "- frames run: " << res.sequential_frames << "; flares declared: " << res.declared_flares
      << ", of which on a true ghost: " << res.declared_on_ghosts << "\n";
   md << "- (frame, intruder) pairs with the intruder inside the window: "
-     << res.intruder_in_window_frames << "; declared a flare or under the mask: "
-     << res.intruder_declared_flare << "\n\n";
+     << res.intruder_in_window_frames
+     << "; declared a flare or under the mask: " << res.intruder_declared_flare << "\n\n";
   // Targets of issue 5.
   const auto attitude_ok = [&](const std::string& name) {
     for (const auto& s : res.sweeps) {
       if (s.name != name) continue;
       for (const auto& p : s.points) {
-        if (std::abs(p.x) <= 4.0 + 1e-9 && (p.final.median > 1.0 || p.final.q95 > 3.0)) return false;
+        if (std::abs(p.x) <= 4.0 + 1e-9 && (p.final.median > 1.0 || p.final.q95 > 3.0))
+          return false;
       }
     }
     return true;
@@ -495,10 +523,12 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   j["image"] = stats_json(res.image);
   j["sun_ms"] = {{"median", res.sun_ms_median}, {"q95", res.sun_ms_q95}};
   j["image_ms"] = {{"median", res.image_ms_median}, {"q95", res.image_ms_q95}};
+  j["image_methods"] = {{"sun_in_frame", res.image_used_sun_blob}, {"image", res.image_sweep_only}};
   for (const auto& s : res.sweeps) {
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : s.points) {
-      pts.push_back({{"x", p.x}, {"initial", stats_json(p.initial)}, {"final", stats_json(p.final)}});
+      pts.push_back(
+          {{"x", p.x}, {"initial", stats_json(p.initial)}, {"final", stats_json(p.final)}});
     }
     j["sweeps"][s.name] = {{"unit", s.unit}, {"points", pts}};
   }

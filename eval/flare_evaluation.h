@@ -17,10 +17,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/result.h"
 
@@ -29,8 +28,8 @@ namespace aotrack::eval {
 struct FlareEvalOptions {
   std::vector<std::filesystem::path> sequences;
   std::filesystem::path out_dir;
-  int max_frames = 300;    // frames with ghosts to evaluate, spread evenly over all; 0 = all
-  int min_ghosts = 2;      // a frame counts as a flare frame with at least this many ghosts
+  int max_frames = 300;        // frames with ghosts to evaluate, spread evenly over all; 0 = all
+  int min_ghosts = 2;          // a frame counts as a flare frame with at least this many ghosts
   bool intruder_check = true;  // the sequential pass with verification
   std::vector<double> widths_px = {40, 60, 80, 100, 120, 150, 200, 250, 300};
   std::vector<double> time_offsets_min = {-30, -20, -10, -5, -2, 0, 2, 5, 10, 20, 30};
@@ -51,33 +50,36 @@ struct ErrorStats {
 };
 
 struct SweepPoint {
-  double x = 0;          // the offset or width, in the sweep's unit
-  ErrorStats initial;    // prediction only (no refinement)
-  ErrorStats final;      // after the refinement
+  double x = 0;        // the offset or width, in the sweep's unit
+  ErrorStats initial;  // prediction only (no refinement)
+  ErrorStats final;    // after the refinement
 };
 
 struct Sweep {
-  std::string name;      // "width", "time", "date", "latitude", ...
-  std::string unit;      // "px @3296", "min", "days", "km", "m", "deg"
+  std::string name;  // "width", "time", "date", "latitude", ...
+  std::string unit;  // "px @3296", "min", "days", "km", "m", "deg"
   std::vector<SweepPoint> points;
 };
 
 struct FlareEvalResult {
-  int frames = 0;                        // flare frames evaluated
-  int candidates_frames = 0;             // flare frames available
-  std::vector<std::string> sequences;    // names with their frame counts
-  std::vector<Sweep> sweeps;             // width, time, date, latitude, longitude, altitude,
-                                         // roll, pitch, yaw
-  ErrorStats sun;                        // sun-based at w = 120 (reference)
-  ErrorStats image;                      // image-based at w = 120
-  double sun_ms_median = 0, image_ms_median = 0;  // stage time per frame
+  int frames = 0;                      // flare frames evaluated
+  int candidates_frames = 0;           // flare frames available
+  std::vector<std::string> sequences;  // names with their frame counts
+  std::vector<Sweep> sweeps;           // width, time, date, latitude, longitude, altitude,
+                                       // roll, pitch, yaw
+  ErrorStats sun;                      // sun-based at w = 120 (reference)
+  ErrorStats image;                    // image-based at w = 120
+  int image_used_sun_blob = 0;         // image-based runs that found the sun blob
+  int image_sweep_only = 0;            // image-based runs without it (the sweep)
+  double sun_ms_median = 0, image_ms_median = 0;  // stage CPU time per frame [ms]
   double sun_ms_q95 = 0, image_ms_q95 = 0;
   // Sequential pass.
-  long intruder_in_window_frames = 0;    // (frame, intruder) pairs with the intruder inside the window
-  long intruder_declared_flare = 0;      // of those, declared a flare (or under the mask)
+  long intruder_in_window_frames =
+      0;                             // (frame, intruder) pairs with the intruder inside the window
+  long intruder_declared_flare = 0;  // of those, declared a flare (or under the mask)
   long sequential_frames = 0;
-  long declared_flares = 0;              // flares declared over the sequential pass
-  long declared_on_ghosts = 0;           // of those, within a ghost's radius (+ 3 px) of a true ghost
+  long declared_flares = 0;     // flares declared over the sequential pass
+  long declared_on_ghosts = 0;  // of those, within a ghost's radius (+ 3 px) of a true ghost
   std::string markdown;
   nlohmann::json json;
 };

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 namespace aotrack::eval {
@@ -27,13 +26,13 @@ cv::Mat box_plot(const BoxPlotSpec& spec) {
     return top + plot_h - static_cast<int>(std::lround(std::min(v, ymax) / ymax * plot_h));
   };
   const auto x_of = [&](int i) { return left + slot * i + slot / 2; };
-  put(img, spec.title, {left, 22}, 0.55);
+  put(img, spec.title, {left, 18}, 0.55);
   // Legend.
-  cv::rectangle(img, {left, 32}, {left + 14, 44}, {200, 120, 40}, cv::FILLED);
-  put(img, spec.box_name + " (q25-q75, median, q95)", {left + 20, 43});
+  cv::rectangle(img, {left, 26}, {left + 14, 38}, {200, 120, 40}, cv::FILLED);
+  put(img, spec.box_name + " (q25-q75, median, q95)", {left + 20, 37});
   if (!spec.line.empty()) {
-    cv::line(img, {left + 300, 38}, {left + 320, 38}, {40, 40, 220}, 2, cv::LINE_AA);
-    put(img, spec.line_name, {left + 326, 43});
+    cv::line(img, {left + 310, 32}, {left + 330, 32}, {40, 40, 220}, 2, cv::LINE_AA);
+    put(img, spec.line_name, {left + 336, 37});
   }
   // Grid.
   const double step = ymax <= 5 ? 1.0 : ymax <= 12 ? 2.0 : ymax <= 30 ? 5.0 : 10.0;

@@ -4,11 +4,10 @@
 // a line (the error before refinement). Errors above y_max are clipped to the top and marked
 // with an arrow, as the paper groups its > 20 deg outliers. Pure function.
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "eval/flare_evaluation.h"
 
@@ -19,12 +18,12 @@ struct BoxPlotSpec {
   std::string x_label;
   std::string y_label = "angular error [deg]";
   std::vector<std::string> x_ticks;
-  std::vector<ErrorStats> boxes;                  // one per tick
-  std::vector<double> line;                       // optional: one value per tick (e.g. initial median)
+  std::vector<ErrorStats> boxes;  // one per tick
+  std::vector<double> line;       // optional: one value per tick (e.g. initial median)
   std::string box_name = "after refinement";
   std::string line_name = "prediction only (median)";
   double y_max = 10.0;
-  std::optional<double> target;                   // a dashed horizontal reference, e.g. 1 deg
+  std::optional<double> target;  // a dashed horizontal reference, e.g. 1 deg
   std::string target_name;
 };
 

@@ -56,7 +56,7 @@ struct PipelineRunStats {
   std::int64_t frames_with_flares = 0;  // camera-frames where the flare stage declared a flare
   std::int64_t frames_without_meta = 0;
   std::int64_t track_lines = 0;
-  std::string terrain;                  // what the sky mask and ground filter used
+  std::string terrain;                      // what the sky mask and ground filter used
   std::map<std::string, StageTime> stages;  // "read", "sky", "flare", "morph", "diff", "track"
 };
 

@@ -123,9 +123,8 @@ std::optional<RelativeTruth> SequenceTruth::relative(const std::string& id, core
     return std::make_pair(r->utc_ns, r->position);
   });
   if (!own || !other) return std::nullopt;
-  const Eigen::Vector3d d =
-      core::R_NE(own->lat_rad, own->lon_rad) *
-      (core::ecef_from_geodetic(*other) - core::ecef_from_geodetic(*own));
+  const Eigen::Vector3d d = core::R_NE(own->lat_rad, own->lon_rad) *
+                            (core::ecef_from_geodetic(*other) - core::ecef_from_geodetic(*own));
   RelativeTruth r;
   r.range_m = d.norm();
   if (!(r.range_m > 0)) return std::nullopt;
@@ -162,8 +161,8 @@ bool SequenceTruth::in_view(std::int64_t frame_index, const std::string& id) con
   return it != in_view_.end() && it->second;
 }
 
-std::vector<const core::FlareGhostTruthRow*> SequenceTruth::ghosts(std::int64_t frame_index,
-                                                                   const std::string& camera) const {
+std::vector<const core::FlareGhostTruthRow*> SequenceTruth::ghosts(
+    std::int64_t frame_index, const std::string& camera) const {
   const auto it = ghosts_.find({frame_index, camera});
   return it == ghosts_.end() ? std::vector<const core::FlareGhostTruthRow*>{} : it->second;
 }

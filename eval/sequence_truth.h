@@ -83,7 +83,7 @@ class SequenceTruth {
   bool in_view(std::int64_t frame_index, const std::string& id) const;
   // The cameras' ghosts in a frame (empty when none or no flare truth).
   std::vector<const core::FlareGhostTruthRow*> ghosts(std::int64_t frame_index,
-                                                     const std::string& camera) const;
+                                                      const std::string& camera) const;
   bool has_flare_truth() const { return !in_.flare_ghosts.empty(); }
   // Pixel angle of a camera; the smallest of all when the camera is unknown [rad/px].
   double ifov_rad(const std::string& camera) const;

@@ -5,10 +5,9 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 #include <sstream>
-
-#include <opencv2/imgcodecs.hpp>
 
 #include "eval/eval_report.h"
 #include "eval/paper_table1.h"
@@ -58,10 +57,14 @@ std::string opt_fmt(const char* f, const std::optional<double>& v, const char* n
 
 const char* geometry_name(sim::Intruder::Geometry g) {
   switch (g) {
-    case sim::Intruder::Geometry::kHeadOn: return "Head-on";
-    case sim::Intruder::Geometry::kCrossing: return "Crossing";
-    case sim::Intruder::Geometry::kOvertaking: return "Overtaking";
-    case sim::Intruder::Geometry::kBearing: return "Bearing";
+    case sim::Intruder::Geometry::kHeadOn:
+      return "Head-on";
+    case sim::Intruder::Geometry::kCrossing:
+      return "Crossing";
+    case sim::Intruder::Geometry::kOvertaking:
+      return "Overtaking";
+    case sim::Intruder::Geometry::kBearing:
+      return "Bearing";
   }
   return "?";
 }
@@ -229,8 +232,9 @@ std::string render_markdown(const std::vector<SuiteRow>& rows, const SuiteOption
     ft_off += r.off.false_tracks;
     ft_on += r.on.false_tracks;
   }
-  s << "| mean | | | | " << opt_fmt("%.0f m", mean(d_off)) << " | " << opt_fmt("%.1f s", mean(t_off))
-    << " | " << (n_ok ? fmt("%.1f", static_cast<double>(ft_off) / n_ok) : "–") << " | "
+  s << "| mean | | | | " << opt_fmt("%.0f m", mean(d_off)) << " | "
+    << opt_fmt("%.1f s", mean(t_off)) << " | "
+    << (n_ok ? fmt("%.1f", static_cast<double>(ft_off) / n_ok) : "–") << " | "
     << opt_fmt("%.0f m", mean(d_on)) << " | " << opt_fmt("%.1f s", mean(t_on)) << " | "
     << (n_ok ? fmt("%.1f", static_cast<double>(ft_on) / n_ok) : "–") << " | "
     << fmt("%.0f m", kPaperMeanDistanceOffM) << " | " << fmt("%.0f m", kPaperMeanDistanceOnM)
@@ -257,7 +261,8 @@ std::string render_markdown(const std::vector<SuiteRow>& rows, const SuiteOption
   for (const SuiteRow& r : rows) {
     if (!r.off.ok || !r.on.ok) continue;
     ++compared;
-    const bool d_worse = r.off.distance_m && (!r.on.distance_m || *r.on.distance_m < *r.off.distance_m);
+    const bool d_worse =
+        r.off.distance_m && (!r.on.distance_m || *r.on.distance_m < *r.off.distance_m);
     const bool t_worse = r.off.ttc_s && (!r.on.ttc_s || *r.on.ttc_s < *r.off.ttc_s);
     if (d_worse || t_worse) {
       ++worse;
@@ -265,7 +270,8 @@ std::string render_markdown(const std::vector<SuiteRow>& rows, const SuiteOption
     }
   }
   s << "- First-track distance and TTC with the LFF no worse than without: " << compared - worse
-    << " of " << compared << " scenarios" << (worse == 0 ? " — met" : " — NOT met:" + which) << "\n";
+    << " of " << compared << " scenarios" << (worse == 0 ? " — met" : " — NOT met:" + which)
+    << "\n";
   const auto m_on = mean(d_on);
   s << "- Mean first-track distance (LFF on) " << opt_fmt("%.0f m", m_on) << " vs the paper's "
     << fmt("%.0f m", kPaperMeanDistanceOnM)
@@ -325,10 +331,11 @@ void write_plots(const std::vector<SuiteRow>& rows, const fs::path& out) {
     pt.push_back(p ? std::optional<double>(p->ttc_on_s) : std::nullopt);
     pf.push_back(p ? std::optional<double>(p->false_on) : std::nullopt);
   }
-  cv::imwrite((out / "distance.png").string(),
-              bar_chart("First valid track: distance", "[m]", labels, {d_off, d_on}, pd, "paper (LFF on)"));
-  cv::imwrite((out / "ttc.png").string(),
-              bar_chart("First valid track: time to CPA", "[s]", labels, {t_off, t_on}, pt, "paper (LFF on)"));
+  cv::imwrite(
+      (out / "distance.png").string(),
+      bar_chart("First valid track: distance", "[m]", labels, {d_off, d_on}, pd, "paper (LFF on)"));
+  cv::imwrite((out / "ttc.png").string(), bar_chart("First valid track: time to CPA", "[s]", labels,
+                                                    {t_off, t_on}, pt, "paper (LFF on)"));
   cv::imwrite((out / "false_tracks.png").string(),
               bar_chart("False tracks", "tracks", labels, {f_off, f_on}, pf, "paper (LFF on)"));
 }
@@ -350,7 +357,8 @@ core::Result<SuiteResult> run_suite(const SuiteOptions& opt) {
   }
   if (ec) return core::Error{opt.scenarios_dir.string() + ": " + ec.message()};
   std::sort(files.begin(), files.end());
-  if (files.empty()) return core::Error{opt.scenarios_dir.string() + ": no scenario (*.yaml) to run"};
+  if (files.empty())
+    return core::Error{opt.scenarios_dir.string() + ": no scenario (*.yaml) to run"};
 
   SuiteResult result;
   for (const fs::path& file : files) {

@@ -37,13 +37,13 @@ struct SuiteOptions {
 
 struct RunFigures {
   bool ok = false;
-  std::string error;                     // why the run failed
-  std::optional<double> distance_m;      // first valid track of the first intruder
+  std::string error;                 // why the run failed
+  std::optional<double> distance_m;  // first valid track of the first intruder
   std::optional<double> ttc_s;
   int false_tracks = 0;
   int flare_false_tracks = 0;
   std::optional<double> mota;
-  double seconds = 0.0;                  // wall time of the pipeline run
+  double seconds = 0.0;  // wall time of the pipeline run
   double ms_per_frame = 0.0;
 };
 
@@ -52,9 +52,9 @@ struct SuiteRow {
   char letter = '?';     // Table I letter (first character of the stem), '?' if none
   std::string type;      // "Head-on", "Crossing", ...
   std::string background;
-  bool flares = false;   // the truth has lens-flare ghosts in some frame
+  bool flares = false;  // the truth has lens-flare ghosts in some frame
   std::string intruder;
-  std::string error;     // simulation failure
+  std::string error;  // simulation failure
   bool cached = false;
   RunFigures off, on;
 };

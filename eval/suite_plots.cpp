@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 namespace aotrack::eval {
@@ -46,7 +45,9 @@ cv::Mat bar_chart(const std::string& title, const std::string& y_label,
   if (!(vmax > 0)) vmax = 1.0;
   const double step = nice_step(vmax);
   const double ymax = std::ceil(vmax / step) * step;
-  auto y_of = [&](double v) { return top + plot_h - static_cast<int>(std::lround(v / ymax * plot_h)); };
+  auto y_of = [&](double v) {
+    return top + plot_h - static_cast<int>(std::lround(v / ymax * plot_h));
+  };
   text(img, title, {left, 25}, 0.6);
   text(img, y_label, {5, top - 10});
   for (double v = 0; v <= ymax + 1e-9; v += step) {

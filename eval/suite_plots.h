@@ -2,11 +2,10 @@
 // Bar charts for the Table I suite, drawn with OpenCV (PNG): one group of bars per scenario,
 // one bar per series, an optional marker per scenario (the paper's figure). Pure function.
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 namespace aotrack::eval {
 

@@ -34,8 +34,8 @@ std::vector<std::string> EvalOptions::validate() const {
   std::vector<std::string> e;
   auto check = [&](const char* key, double v, double lo, double hi) {
     if (!std::isfinite(v) || v < lo || v > hi) {
-      e.push_back(std::string(key) + " = " + std::to_string(v) + " outside [" +
-                  std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      e.push_back(std::string(key) + " = " + std::to_string(v) + " outside [" + std::to_string(lo) +
+                  ", " + std::to_string(hi) + "]");
     }
   };
   check("min_object_px", min_object_px, 0.0, 1000.0);
@@ -53,9 +53,7 @@ std::vector<std::string> EvalOptions::validate() const {
   return e;
 }
 
-double EvalOptions::match_radius(double size_rad) const {
-  return size_rad * iou_offset(match_iou);
-}
+double EvalOptions::match_radius(double size_rad) const { return size_rad * iou_offset(match_iou); }
 double EvalOptions::false_positive_radius(double size_rad) const {
   return size_rad * iou_offset(false_positive_iou);
 }
@@ -290,7 +288,8 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
       for (std::size_t fi = 0; fi < frames.size(); ++fi) {
         const FrameTruth& ft = frame_truth[fi];
         if (!ft.rel[i] || !ft.in_view[i] || ft.rel[i]->range_m > opt.aot_range_m) continue;
-        if (!last_index || frames[fi].frame_index - *last_index > opt.encounter_max_gap_frames + 1) {
+        if (!last_index ||
+            frames[fi].frame_index - *last_index > opt.encounter_max_gap_frames + 1) {
           encounters.emplace_back();
         }
         encounters.back().push_back(fi);
@@ -303,15 +302,18 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
         enc.last_frame = frames[e.back()].frame_index;
         enc.frames = static_cast<int>(e.size());
         enc.min_range_m = std::numeric_limits<double>::infinity();
-        for (std::size_t fi : e) enc.min_range_m = std::min(enc.min_range_m, frame_truth[fi].rel[i]->range_m);
+        for (std::size_t fi : e)
+          enc.min_range_m = std::min(enc.min_range_m, frame_truth[fi].rel[i]->range_m);
         enc.valid = enc.frames >= opt.encounter_min_frames &&
                     enc.min_range_m <= opt.encounter_max_min_range_m;
         // Earliest moment some window of edr_window_frames has one id matched in enough of it.
-        const int need = static_cast<int>(std::ceil(opt.edr_window_fraction * opt.edr_window_frames));
+        const int need =
+            static_cast<int>(std::ceil(opt.edr_window_fraction * opt.edr_window_frames));
         std::optional<std::size_t> best;  // position in e
         for (std::size_t s = 0; s < e.size(); ++s) {
           std::map<std::int64_t, int> count;
-          for (std::size_t k = s; k < e.size() && k < s + static_cast<std::size_t>(opt.edr_window_frames); ++k) {
+          for (std::size_t k = s;
+               k < e.size() && k < s + static_cast<std::size_t>(opt.edr_window_frames); ++k) {
             bool hit = false;
             for (std::int64_t id : matched_ids[i][e[k]]) {
               if (++count[id] >= need) hit = true;
@@ -340,9 +342,9 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
       ev.aot.edr = static_cast<double>(ev.aot.detected_encounters) / ev.aot.valid_encounters;
     }
     if (ev.mot.ground_truth > 0) {
-      ev.mot.mota = 1.0 - static_cast<double>(ev.mot.misses + ev.mot.false_positives +
-                                              ev.mot.id_switches) /
-                              ev.mot.ground_truth;
+      ev.mot.mota =
+          1.0 - static_cast<double>(ev.mot.misses + ev.mot.false_positives + ev.mot.id_switches) /
+                    ev.mot.ground_truth;
     }
     if (ev.mot.matches > 0) ev.mot.motp_mrad = motp_sum / ev.mot.matches * 1e3;
   }

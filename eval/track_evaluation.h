@@ -32,13 +32,13 @@ struct EvalOptions {
   // pixel lies within a truth ghost's radius plus this margin in its camera [px].
   double flare_margin_px = 10.0;
   // AOT encounter and detection rules.
-  double aot_range_m = 700.0;         // "planned aircraft within 700 m"
-  int encounter_max_gap_frames = 3;   // split encounters at gaps longer than this
+  double aot_range_m = 700.0;        // "planned aircraft within 700 m"
+  int encounter_max_gap_frames = 3;  // split encounters at gaps longer than this
   int encounter_min_frames = 30;
   double encounter_max_min_range_m = 330.0;  // an encounter must come this close to count
   int edr_window_frames = 30;
-  double edr_window_fraction = 0.5;   // one track id matching in this fraction of the window
-  double edr_min_range_m = 300.0;     // detected at this range or more (or within the window)
+  double edr_window_fraction = 0.5;  // one track id matching in this fraction of the window
+  double edr_min_range_m = 300.0;    // detected at this range or more (or within the window)
 
   std::vector<std::string> validate() const;
   // The angle thresholds for an object of angular size a [rad].
@@ -61,8 +61,8 @@ struct IntruderResult {
   std::string id;
   std::optional<FirstTrack> first;
   Cpa cpa;
-  int frames_in_view = 0;   // frames with the intruder in some camera's image, not occluded
-  int frames_matched = 0;   // frames with a valid track matching it
+  int frames_in_view = 0;  // frames with the intruder in some camera's image, not occluded
+  int frames_matched = 0;  // frames with a valid track matching it
   std::optional<double> max_range_in_view_m;
   std::optional<double> median_error_mrad;  // over the matched frames
   std::map<std::int64_t, int> matched_by;   // frames matched, by track id
@@ -74,8 +74,8 @@ struct FalseTrack {
   std::int64_t last_valid_frame = 0;
   int valid_frames = 0;
   int matched_frames = 0;
-  std::string cause;   // "flare" or "other"
-  std::string camera;  // of its first valid frame
+  std::string cause;            // "flare" or "other"
+  std::string camera;           // of its first valid frame
   std::string later_rejection;  // reason if a filter rejected it after it had been valid
 };
 
@@ -92,7 +92,7 @@ struct AotEncounter {
 };
 
 struct AotMetrics {
-  int afdr_pairs = 0;      // (frame, intruder within aot_range_m in view)
+  int afdr_pairs = 0;  // (frame, intruder within aot_range_m in view)
   int afdr_detected = 0;
   std::optional<double> afdr;
   double flight_hours = 0.0;
@@ -118,8 +118,8 @@ struct TrackEvaluation {
   std::string sequence;
   int frames = 0;
   double duration_s = 0.0;
-  int track_ids = 0;        // distinct ids in the file
-  int valid_track_ids = 0;  // ids valid in at least one frame
+  int track_ids = 0;                      // distinct ids in the file
+  int valid_track_ids = 0;                // ids valid in at least one frame
   std::map<std::string, int> rejections;  // distinct ids by final rejection reason
   std::vector<IntruderResult> intruders;
   std::vector<FalseTrack> false_tracks;

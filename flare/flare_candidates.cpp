@@ -208,8 +208,7 @@ void CandidateExtractor::extract(const WindowStrip& strip, const CandidateParams
   label_and_measure(strip.pixels(), p, map, candidates, exclusions, max_elongation);
 }
 
-void CandidateExtractor::extract_image(const cv::Mat& grey, double scale,
-                                       const CandidateParams& p,
+void CandidateExtractor::extract_image(const cv::Mat& grey, double scale, const CandidateParams& p,
                                        std::vector<FlareCandidate>& candidates,
                                        std::vector<ExclusionDisc>& exclusions,
                                        double max_elongation) {

@@ -25,18 +25,18 @@ namespace aotrack::flare {
 // A large bright area (blooming or the sun disk) and the disc it rules out [px].
 struct ExclusionDisc {
   Eigen::Vector2d centre_px{0, 0};
-  double radius_px = 0.0;    // reaches the component's farthest bounding-box corner
-  double area_px = 0.0;      // of the component
-  bool saturated = false;    // mostly saturated pixels
+  double radius_px = 0.0;  // reaches the component's farthest bounding-box corner
+  double area_px = 0.0;    // of the component
+  bool saturated = false;  // mostly saturated pixels
 };
 
 // Candidate-extraction parameters in pixels of one image size (cfg scaled to that width).
 struct CandidateParams {
-  int block = 41;             // adaptive-threshold window, odd
-  double offset = 6.0;        // above the local mean [grey levels]
-  int opening = 3;            // square element, odd; 1 disables the opening
-  double min_area = 12.0;     // [px^2]
-  double max_area = 12000.0;  // [px^2]
+  int block = 41;                     // adaptive-threshold window, odd
+  double offset = 6.0;                // above the local mean [grey levels]
+  int opening = 3;                    // square element, odd; 1 disables the opening
+  double min_area = 12.0;             // [px^2]
+  double max_area = 12000.0;          // [px^2]
   double sun_disk_min_area = 1500.0;  // [px^2]
   int saturation = 250;
   static CandidateParams from_config(const FlareConfig& cfg, int image_width);
@@ -61,7 +61,7 @@ class CandidateExtractor {
   struct Moments {
     std::int64_t n = 0, nsat = 0;
     std::int64_t sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
-    double sd = 0, sdx = 0, sdy = 0;  // grey level above the local mean, and its moments
+    double sd = 0, sdx = 0, sdy = 0;     // grey level above the local mean, and its moments
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box, inclusive
   };
   void threshold(const cv::Mat& grey, const CandidateParams& p, const WindowStrip* strip);

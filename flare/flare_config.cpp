@@ -44,7 +44,8 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "min_fit_candidates", min_fit_candidates, 1, 100);
   check_range(e, "coarse_step_deg", coarse_step_deg, 0.1, 30.0);
   check_range(e, "fine_step_deg", fine_step_deg, 0.01, 10.0);
-  if (fine_step_deg > coarse_step_deg) e.push_back("fine_step_deg: must not exceed coarse_step_deg");
+  if (fine_step_deg > coarse_step_deg)
+    e.push_back("fine_step_deg: must not exceed coarse_step_deg");
   check_range(e, "fallback_downsample", fallback_downsample, 1, 8);
   check_range(e, "sun_prior_range_deg", sun_prior_range_deg, 0.0, 90.0);
   check_range(e, "accept_distance_px", accept_distance_px, 0.5, 1000.0);

@@ -17,43 +17,43 @@ struct FlareConfig {
   double window_width_px = 120.0;      // w of eq. (1) at the reference width [px]
 
   // --- candidates (Section II-B) ----------------------------------------------------------------
-  int threshold_block_px = 41;        // adaptive-threshold mean window at reference width [px]
-  double threshold_offset = 6.0;      // a pixel is bright when > local mean + offset [grey levels]
-  int opening_px = 3;                 // square structuring element of the opening [px], odd
-  double min_area_px = 12.0;          // smallest candidate area at reference width [px^2]
-  double max_area_px = 12000.0;       // larger components are blooming [px^2]
-  double max_elongation = 5.5;        // sqrt of the second-moment eigenvalue ratio; above: streak
+  int threshold_block_px = 41;       // adaptive-threshold mean window at reference width [px]
+  double threshold_offset = 6.0;     // a pixel is bright when > local mean + offset [grey levels]
+  int opening_px = 3;                // square structuring element of the opening [px], odd
+  double min_area_px = 12.0;         // smallest candidate area at reference width [px^2]
+  double max_area_px = 12000.0;      // larger components are blooming [px^2]
+  double max_elongation = 5.5;       // sqrt of the second-moment eigenvalue ratio; above: streak
   double clutter_radius_px = 80.0;   // a candidate with more than clutter_max_neighbours other
-  int clutter_max_neighbours = 3;     //   components this close is texture (glint), not a ghost
-  int saturation_level = 250;         // grey level counted as saturated (8-bit)
-  double blooming_margin_px = 40.0;   // candidates this close to a blooming area are rejected [px]
+  int clutter_max_neighbours = 3;    //   components this close is texture (glint), not a ghost
+  int saturation_level = 250;        // grey level counted as saturated (8-bit)
+  double blooming_margin_px = 40.0;  // candidates this close to a blooming area are rejected [px]
   double sun_disk_min_area_px = 10000.0;  // a saturated blob this large may be the sun [px^2]
-  double sun_exclusion_factor = 1.1;  // reject candidates within this x the sun-blob radius
+  double sun_exclusion_factor = 1.1;      // reject candidates within this x the sun-blob radius
 
   // --- refinement -------------------------------------------------------------------------------
-  double alpha_threshold_deg = 0.5;   // iterate while |alpha - alpha_new| exceeds this
-  int max_iterations = 6;             // of the window / candidates / fit loop
-  double huber_delta_px = 12.0;       // Huber scale of the perpendicular residual [px]
-  double max_step_deg = 8.0;          // largest change of alpha accepted from one fit
-  int min_fit_candidates = 2;         // fewer candidates: keep alpha, report not converged
+  double alpha_threshold_deg = 0.5;  // iterate while |alpha - alpha_new| exceeds this
+  int max_iterations = 6;            // of the window / candidates / fit loop
+  double huber_delta_px = 12.0;      // Huber scale of the perpendicular residual [px]
+  double max_step_deg = 8.0;         // largest change of alpha accepted from one fit
+  int min_fit_candidates = 2;        // fewer candidates: keep alpha, report not converged
 
   // --- image-only fallback (Section II-A.1) -----------------------------------------------------
-  double coarse_step_deg = 3.0;       // first sweep over [0, 180)
-  double fine_step_deg = 0.25;        // second sweep, +- one coarse step around the best
-  int fallback_downsample = 2;        // global candidates are extracted at 1/this resolution
-  double sun_prior_range_deg = 6.0;   // with a sun blob, sweep only +- this around its line
+  double coarse_step_deg = 3.0;      // first sweep over [0, 180)
+  double fine_step_deg = 0.25;       // second sweep, +- one coarse step around the best
+  int fallback_downsample = 2;       // global candidates are extracted at 1/this resolution
+  double sun_prior_range_deg = 6.0;  // with a sun blob, sweep only +- this around its line
 
   // --- verification over time -------------------------------------------------------------------
-  double accept_distance_px = 25.0;   // a flare lies at most this far from the final line [px]
-  int verify_min_frames = 3;          // frames a candidate must persist to be declared a flare
-  double verify_gate_px = 6.0;        // distance from the line-predicted position accepted [px]
-  double verify_gate_motion_fraction = 0.2;   // plus this fraction of the predicted motion
-  double verify_max_offset_drift_px = 12.0;   // drift of the offset from the line over a track [px]
-  int verify_max_missed = 2;          // frames a track may be missing before it is dropped
-  bool declare_unverified = false;    // single-frame use: declare line-consistent candidates
+  double accept_distance_px = 25.0;  // a flare lies at most this far from the final line [px]
+  int verify_min_frames = 3;         // frames a candidate must persist to be declared a flare
+  double verify_gate_px = 6.0;       // distance from the line-predicted position accepted [px]
+  double verify_gate_motion_fraction = 0.2;  // plus this fraction of the predicted motion
+  double verify_max_offset_drift_px = 12.0;  // drift of the offset from the line over a track [px]
+  int verify_max_missed = 2;                 // frames a track may be missing before it is dropped
+  bool declare_unverified = false;           // single-frame use: declare line-consistent candidates
 
   // --- mask -------------------------------------------------------------------------------------
-  double mask_margin_px = 10.0;       // each flare disc grows by this [px]
+  double mask_margin_px = 10.0;  // each flare disc grows by this [px]
 
   // Every violated constraint, each naming its key, the value and the allowed range; empty when
   // valid.

@@ -117,8 +117,7 @@ double FlareDetector::reject_near_bright(const SunHint& sun, int image_width) {
 core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
                                                      const core::CameraModel& camera,
                                                      double alpha0_rad, FlareMethod method,
-                                                     const SunHint& sun,
-                                                     FlareVerifier* verifier) {
+                                                     const SunHint& sun, FlareVerifier* verifier) {
   const auto t0 = std::chrono::steady_clock::now();
   if (auto err = check_image(image, camera)) return *err;
   const auto& k = camera.intrinsics();

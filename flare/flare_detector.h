@@ -11,10 +11,9 @@
 // Cost: only the window's pixels are read on the sun path (a strip of about w x image diagonal);
 // the image path reads the whole image once, downsampled.
 
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "core/camera.h"
 #include "core/result.h"
@@ -39,8 +38,7 @@ class FlareDetector {
   // camera's per-sequence state, or nullptr for a single image (then flares are declared only
   // when cfg.declare_unverified). Fails on a wrong image type or size.
   core::Result<FlareResult> detect(const cv::Mat& image, const core::CameraModel& camera,
-                                   const std::optional<SunInCamera>& sun,
-                                   FlareVerifier* verifier);
+                                   const std::optional<SunInCamera>& sun, FlareVerifier* verifier);
 
   // What is known of the sun's image for one frame.
   struct SunHint {
@@ -54,8 +52,8 @@ class FlareDetector {
   // The refinement and what follows from a given initial alpha (the evaluation's entry point for
   // perturbed meta, and the second half of detect()).
   core::Result<FlareResult> refine_from(const cv::Mat& image, const core::CameraModel& camera,
-                                        double alpha0_rad, FlareMethod method,
-                                        const SunHint& sun, FlareVerifier* verifier);
+                                        double alpha0_rad, FlareMethod method, const SunHint& sun,
+                                        FlareVerifier* verifier);
 
   const FlareConfig& config() const { return cfg_; }
 

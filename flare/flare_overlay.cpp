@@ -32,8 +32,8 @@ cv::Scalar reject_colour(RejectReason r) {
 cv::Mat draw_flare_overlay(const cv::Mat& image, const FlareResult& r, int out_width) {
   const double s = static_cast<double>(out_width) / image.cols;
   cv::Mat small;
-  cv::resize(image, small, cv::Size(out_width, static_cast<int>(std::lround(image.rows * s))), 0,
-             0, cv::INTER_AREA);
+  cv::resize(image, small, cv::Size(out_width, static_cast<int>(std::lround(image.rows * s))), 0, 0,
+             cv::INTER_AREA);
   // 64 grey levels: invisible on a thumbnail, and it keeps the PNG small.
   if (small.depth() == CV_8U) small &= cv::Scalar::all(0xFC);
   cv::Mat out;
@@ -55,8 +55,8 @@ cv::Mat draw_flare_overlay(const cv::Mat& image, const FlareResult& r, int out_w
   const Eigen::Vector2d d0(std::cos(r.alpha_initial_rad), -std::sin(r.alpha_initial_rad));
   cv::line(out, pt(c - len * d0), pt(c + len * d0), {0, 0, 255}, 1, cv::LINE_AA);
   for (double side : {-1.0, 1.0}) {
-    cv::line(out, pt(c + side * hw * n - len * d), pt(c + side * hw * n + len * d), {0, 200, 0},
-             1, cv::LINE_AA);
+    cv::line(out, pt(c + side * hw * n - len * d), pt(c + side * hw * n + len * d), {0, 200, 0}, 1,
+             cv::LINE_AA);
   }
   cv::line(out, pt(c - len * d), pt(c + len * d), {0, 255, 0}, 1, cv::LINE_AA);
   cv::drawMarker(out, pt(c), {0, 255, 0}, cv::MARKER_CROSS, 12, 1);
@@ -77,8 +77,7 @@ cv::Mat draw_flare_overlay(const cv::Mat& image, const FlareResult& r, int out_w
                       std::to_string(r.iterations) + (r.converged ? " conv" : " not conv") +
                       "  flares " + std::to_string(r.flares.size());
   cv::putText(out, label, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 3, cv::LINE_AA);
-  cv::putText(out, label, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {255, 255, 255}, 1,
-              cv::LINE_AA);
+  cv::putText(out, label, {10, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {255, 255, 255}, 1, cv::LINE_AA);
   return out;
 }
 

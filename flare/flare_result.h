@@ -26,13 +26,13 @@ std::string_view method_name(FlareMethod m);
 
 // Why a connected component in the window is not a flare candidate.
 enum class RejectReason {
-  kNone,        // a candidate
-  kTooSmall,    // below min_area (noise the opening left)
-  kBlooming,    // larger than max_area, or next to such an area
-  kSunDisk,     // the sun's own saturated disk or its immediate halo
-  kElongated,   // a streak (star spike, horizon, glint line)
-  kClutter,     // one of a dense cluster (sun glint on water, texture): ghosts lie apart
-  kOffLine,     // farther than accept_distance from the final line
+  kNone,       // a candidate
+  kTooSmall,   // below min_area (noise the opening left)
+  kBlooming,   // larger than max_area, or next to such an area
+  kSunDisk,    // the sun's own saturated disk or its immediate halo
+  kElongated,  // a streak (star spike, horizon, glint line)
+  kClutter,    // one of a dense cluster (sun glint on water, texture): ghosts lie apart
+  kOffLine,    // farther than accept_distance from the final line
 };
 std::string_view reject_name(RejectReason r);
 
@@ -80,9 +80,9 @@ struct FlareResult {
   double alpha_rad = 0.0;          // final flare direction [0, pi)
   double alpha_initial_rad = 0.0;  // where the refinement started
   FlareMethod method = FlareMethod::kImage;
-  bool converged = false;  // the last update was below alpha_threshold within max_iterations
-  int iterations = 0;      // window / candidates / fit passes run
-  double window_width_px = 0.0;              // w used for this image size [px]
+  bool converged = false;        // the last update was below alpha_threshold within max_iterations
+  int iterations = 0;            // window / candidates / fit passes run
+  double window_width_px = 0.0;  // w used for this image size [px]
   Eigen::Vector2d principal_point_px{0, 0};  // c [px]
   std::optional<Eigen::Vector2d> sun_px;     // the sun's image (predicted or the blob's centre)
   double sun_radius_px = 0.0;                // radius of the sun blob, when one was measured

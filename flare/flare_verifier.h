@@ -28,7 +28,9 @@ struct LineFrame {
   Eigen::Vector2d n() const { return {-d.y(), d.x()}; }
   double m(const Eigen::Vector2d& p) const { return d.dot(p - c) / scale_px; }
   double offset(const Eigen::Vector2d& p) const { return n().dot(p - c); }
-  Eigen::Vector2d point(double m_, double offset_) const { return c + m_ * scale_px * d + offset_ * n(); }
+  Eigen::Vector2d point(double m_, double offset_) const {
+    return c + m_ * scale_px * d + offset_ * n();
+  }
 };
 
 class FlareVerifier {

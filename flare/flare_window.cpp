@@ -6,17 +6,13 @@
 
 namespace aotrack::flare {
 
-Eigen::Vector2d FlareWindow::dir() const {
-  return {std::cos(alpha_rad), -std::sin(alpha_rad)};
-}
+Eigen::Vector2d FlareWindow::dir() const { return {std::cos(alpha_rad), -std::sin(alpha_rad)}; }
 
-Eigen::Vector2d FlareWindow::normal() const {
-  return {std::sin(alpha_rad), std::cos(alpha_rad)};
-}
+Eigen::Vector2d FlareWindow::normal() const { return {std::sin(alpha_rad), std::cos(alpha_rad)}; }
 
 bool FlareWindow::contains(const Eigen::Vector2d& p) const {
-  return p.x() > -0.5 && p.y() > -0.5 && p.x() < image_width - 0.5 &&
-         p.y() < image_height - 0.5 && std::abs(offset(p)) <= 0.5 * width_px;
+  return p.x() > -0.5 && p.y() > -0.5 && p.x() < image_width - 0.5 && p.y() < image_height - 0.5 &&
+         std::abs(offset(p)) <= 0.5 * width_px;
 }
 
 void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
@@ -81,7 +77,8 @@ void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
     for (int i = 0; i < ncols; ++i) {
       const auto k = static_cast<std::size_t>(i);
       const int off = offset_[k];
-      std::memcpy(tall.ptr<std::uint8_t>(i) + lo_[k], image.ptr<std::uint8_t>(first + i) + off + lo_[k],
+      std::memcpy(tall.ptr<std::uint8_t>(i) + lo_[k],
+                  image.ptr<std::uint8_t>(first + i) + off + lo_[k],
                   static_cast<std::size_t>(hi_[k] - lo_[k]));
     }
   } else {

@@ -25,11 +25,11 @@
 namespace aotrack::flare {
 
 struct FlareWindow {
-  double alpha_rad = 0.0;       // [0, pi)
-  Eigen::Vector2d c{0, 0};      // principal point [px]
-  double width_px = 120.0;      // w [px]
-  int image_width = 0;          // [px]
-  int image_height = 0;         // [px]
+  double alpha_rad = 0.0;   // [0, pi)
+  Eigen::Vector2d c{0, 0};  // principal point [px]
+  double width_px = 120.0;  // w [px]
+  int image_width = 0;      // [px]
+  int image_height = 0;     // [px]
 
   Eigen::Vector2d dir() const;     // (cos alpha, -sin alpha)
   Eigen::Vector2d normal() const;  // (sin alpha, cos alpha)

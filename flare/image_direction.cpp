@@ -15,8 +15,8 @@ double window_score(const std::vector<FlareCandidate>& cands, const Eigen::Vecto
   double score = 0.0;
   for (const auto& k : cands) {
     if (k.reject != RejectReason::kNone) continue;
-    const double r = (s * (k.centre_px.x() - c.x()) + co * (k.centre_px.y() - c.y())) /
-                     half_width_px;
+    const double r =
+        (s * (k.centre_px.x() - c.x()) + co * (k.centre_px.y() - c.y())) / half_width_px;
     if (std::abs(r) <= 1.0) score += k.weight * (1.0 - r * r);
   }
   return score;
@@ -103,8 +103,8 @@ DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen
   // (Two halvings: OpenCV's area resize is much faster for a factor of 2 than of 4.)
   cv::resize(small_, mid_, cv::Size(small_.cols / 2, small_.rows / 2), 0, 0, cv::INTER_AREA);
   cv::resize(mid_, tiny_, cv::Size(mid_.cols / 2, mid_.rows / 2), 0, 0, cv::INTER_AREA);
-  est.sun = find_sun_blob(tiny_, static_cast<double>(small_.cols) / tiny_.cols * k,
-                          p.saturation, p.sun_disk_min_area, sun_buf_);
+  est.sun = find_sun_blob(tiny_, static_cast<double>(small_.cols) / tiny_.cols * k, p.saturation,
+                          p.sun_disk_min_area, sun_buf_);
   extractor_.extract_image(small_, k, p, cands_, exclusions_, cfg.max_elongation);
   const double margin = cfg.scaled(cfg.blooming_margin_px, image.cols);
   for (auto& cand : cands_) {

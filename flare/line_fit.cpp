@@ -16,8 +16,8 @@ double residual(const Eigen::Vector2d& p, const Eigen::Vector2d& c, double alpha
 }  // namespace
 
 LineFitResult fit_line_through_point(const std::vector<WeightedPoint>& points,
-                                     const Eigen::Vector2d& c, double alpha_start,
-                                     double delta_px, int max_irls) {
+                                     const Eigen::Vector2d& c, double alpha_start, double delta_px,
+                                     int max_irls) {
   LineFitResult r;
   r.alpha_rad = core::wrap_line_angle(alpha_start);
   int usable = 0;

@@ -27,7 +27,7 @@ struct LineFitResult {
 
 // alpha_start seeds the Huber weights (the current estimate). delta_px > 0.
 LineFitResult fit_line_through_point(const std::vector<WeightedPoint>& points,
-                                     const Eigen::Vector2d& c, double alpha_start,
-                                     double delta_px, int max_irls = 20);
+                                     const Eigen::Vector2d& c, double alpha_start, double delta_px,
+                                     int max_irls = 20);
 
 }  // namespace aotrack::flare

@@ -16,12 +16,15 @@
 //
 // Posts: GDAL's geotransform maps pixel corners; a post sits at its pixel's centre. A query is
 // inside a source when its four surrounding posts exist and are valid; a source's outermost
-// half pixel therefore counts as outside. Where several sources overlap, the finest one with
-// valid posts answers.
+// half pixel therefore counts as outside, and a cell touching a nodata post is nodata (up to one
+// post spacing is lost at the edge of a void). Where several sources overlap, the finest one
+// with valid posts answers.
 //
 // Memory: posts are read in square tiles into a cache owned by the Dtm (no globals) whose size
 // is bounded by `cache_bytes` (least recently used tiles are evicted). Tiles a DtmSampler still
 // holds stay alive until it lets go of them (at most DtmSampler::kMemoTiles per sampler).
+// GDAL's own block cache is flushed for the band after each tile read, so GDAL keeps no second
+// copy (its process-wide cache setting is left alone).
 //
 // Threading: a Dtm is immutable after open() except for its cache, which is guarded by a mutex;
 // every const method may be called from any number of threads at once. A DtmSampler is a cheap

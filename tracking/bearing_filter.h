@@ -24,9 +24,9 @@
 namespace aotrack::tracking {
 
 struct Innovation {
-  Eigen::Vector2d residual{0, 0};              // log map of z at the predicted bearing [rad]
+  Eigen::Vector2d residual{0, 0};               // log map of z at the predicted bearing [rad]
   Eigen::Matrix2d S = Eigen::Matrix2d::Zero();  // innovation covariance [rad^2]
-  double mahalanobis2 = 0.0;                   // residual' S^-1 residual
+  double mahalanobis2 = 0.0;                    // residual' S^-1 residual
 };
 
 class BearingFilter {

@@ -85,8 +85,8 @@ FilterVerdict flare_filter(const std::vector<const HitRecord*>& hits,
   std::snprintf(buf, sizeof buf,
                 "flare-line residual %.2f px (m %.3f, offset %.1f px, max %.1f px), "
                 "fixed-direction residual %.2f px over %zu hits",
-                fit->residual_px, fit->m, fit->offset_px, fit->max_abs_offset_px,
-                v.object_residual, hits.size());
+                fit->residual_px, fit->m, fit->offset_px, fit->max_abs_offset_px, v.object_residual,
+                hits.size());
   v.detail = buf;
   if (fit->max_abs_offset_px > config.max_line_offset_px ||
       fit->residual_px > config.max_flare_residual_px) {

@@ -43,10 +43,10 @@ void flare_line_axes(const FlareLineGeometry& g, Eigen::Vector2d& l, Eigen::Vect
 Eigen::Vector2d flare_model_pixel(const FlareLineGeometry& g, double m, double offset_px);
 
 struct FlareFit {
-  double m = 0.0;             // position along the line in units of |s - c|
-  double offset_px = 0.0;     // mean signed offset from the line [px]
+  double m = 0.0;          // position along the line in units of |s - c|
+  double offset_px = 0.0;  // mean signed offset from the line [px]
   double max_abs_offset_px = 0.0;
-  double residual_px = 0.0;   // RMS residual of the fit [px]
+  double residual_px = 0.0;  // RMS residual of the fit [px]
 };
 
 // The flare-line fit of pixels observed with each record's flare line; nullopt when a record has

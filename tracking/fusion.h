@@ -24,10 +24,10 @@
 namespace aotrack::tracking {
 
 struct FusionStats {
-  int detections = 0;          // input detections, all cameras
-  int rejected_rays = 0;       // detections whose pixel the camera model could not invert
-  int camera_objects = 0;      // objects after step 1, all cameras
-  int cross_camera_merges = 0; // objects merged in step 3
+  int detections = 0;           // input detections, all cameras
+  int rejected_rays = 0;        // detections whose pixel the camera model could not invert
+  int camera_objects = 0;       // objects after step 1, all cameras
+  int cross_camera_merges = 0;  // objects merged in step 3
 };
 
 // R_BN: the frame's attitude (NED -> body).

@@ -61,8 +61,7 @@ FilterVerdict ground_filter(const std::vector<HitRecord*>& hits, TerrainQuery& t
   std::snprintf(buf, sizeof buf,
                 "fixed-ground residual %.2f mrad, fixed-bearing residual %.2f mrad, parallax "
                 "%.2f mrad, ground at %.0f m, %zu of %zu rays on terrain",
-                v.artifact_residual, v.object_residual, parallax, range, ground.size(),
-                nav.size());
+                v.artifact_residual, v.object_residual, parallax, range, ground.size(), nav.size());
   v.detail = buf;
   if (v.artifact_residual > config.max_residual_mrad) {
     v.decision = Decision::kPass;

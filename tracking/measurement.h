@@ -17,18 +17,18 @@ constexpr std::uint8_t detector_bit(core::DetectorId d) {
 
 // Where the object was seen in one camera.
 struct MeasurementView {
-  int camera = 0;                     // index into TrackerInput::cameras
-  Eigen::Vector2d pixel{0, 0};        // fused centroid [px]
-  bool in_flare_mask = false;         // inside that camera's flare mask
+  int camera = 0;               // index into TrackerInput::cameras
+  Eigen::Vector2d pixel{0, 0};  // fused centroid [px]
+  bool in_flare_mask = false;   // inside that camera's flare mask
 };
 
 struct Measurement {
-  Eigen::Vector3d ray_ned{1, 0, 0};               // unit bearing, NED
+  Eigen::Vector3d ray_ned{1, 0, 0};                   // unit bearing, NED
   Eigen::Matrix3d cov_ned = Eigen::Matrix3d::Zero();  // bearing covariance (rank 2) [rad^2]
-  std::vector<MeasurementView> views;  // views[0] is the primary (strongest) view
-  double size_px = 0.0;                // largest detection size [px]
-  double contrast = 0.0;               // largest contrast [DN]
-  core::Polarity polarity = core::Polarity::kDark;  // of the strongest detection
+  std::vector<MeasurementView> views;                 // views[0] is the primary (strongest) view
+  double size_px = 0.0;                               // largest detection size [px]
+  double contrast = 0.0;                              // largest contrast [DN]
+  core::Polarity polarity = core::Polarity::kDark;    // of the strongest detection
   // Combined score: the strongest detection's score of each detector, added in quadrature
   // (independent evidence); dimensionless.
   double score = 0.0;

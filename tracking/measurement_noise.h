@@ -26,7 +26,7 @@ std::optional<Eigen::Matrix3d> pixel_ray_covariance(const core::CameraModel& cam
 // The full NED covariance of the bearing ray_ned = R_NB R_BC ray_cam.
 Eigen::Matrix3d bearing_covariance_ned(const Eigen::Matrix3d& cov_ray_cam,
                                        const Eigen::Vector3d& ray_cam,
-                                       const core::CameraModel& camera,
-                                       const Eigen::Matrix3d& R_BN, const NoiseConfig& noise);
+                                       const core::CameraModel& camera, const Eigen::Matrix3d& R_BN,
+                                       const NoiseConfig& noise);
 
 }  // namespace aotrack::tracking

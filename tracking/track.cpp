@@ -4,21 +4,30 @@ namespace aotrack::tracking {
 
 std::string_view status_name(TrackStatus s) {
   switch (s) {
-    case TrackStatus::kTentative: return "tentative";
-    case TrackStatus::kConfirmed: return "confirmed";
-    case TrackStatus::kCoasting: return "coasting";
-    case TrackStatus::kDeleted: return "deleted";
+    case TrackStatus::kTentative:
+      return "tentative";
+    case TrackStatus::kConfirmed:
+      return "confirmed";
+    case TrackStatus::kCoasting:
+      return "coasting";
+    case TrackStatus::kDeleted:
+      return "deleted";
   }
   return "unknown";
 }
 
 std::string_view reject_name(RejectReason r) {
   switch (r) {
-    case RejectReason::kNone: return "none";
-    case RejectReason::kStatic: return "static";
-    case RejectReason::kGround: return "ground";
-    case RejectReason::kFlareMask: return "flare_mask";
-    case RejectReason::kFlareMotion: return "flare_motion";
+    case RejectReason::kNone:
+      return "none";
+    case RejectReason::kStatic:
+      return "static";
+    case RejectReason::kGround:
+      return "ground";
+    case RejectReason::kFlareMask:
+      return "flare_mask";
+    case RejectReason::kFlareMotion:
+      return "flare_motion";
   }
   return "unknown";
 }

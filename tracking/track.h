@@ -42,11 +42,11 @@ struct Rejection {
 struct HitRecord {
   std::int64_t frame_index = 0;
   core::UtcNs utc_ns = 0;
-  int camera_slot = 0;                // the tracker's camera registry index
-  Eigen::Vector2d pixel{0, 0};        // primary view's centroid [px]
-  Eigen::Vector3d ray_ned{1, 0, 0};   // unit bearing
+  int camera_slot = 0;                                 // the tracker's camera registry index
+  Eigen::Vector2d pixel{0, 0};                         // primary view's centroid [px]
+  Eigen::Vector3d ray_ned{1, 0, 0};                    // unit bearing
   Eigen::Matrix3d R_CN = Eigen::Matrix3d::Identity();  // NED -> camera at that frame
-  bool masked = false;                // inside the flare mask: did not update the filter
+  bool masked = false;  // inside the flare mask: did not update the filter
   // Ownship at that frame (nav valid only).
   bool nav_valid = false;
   core::Geodetic ownship;
@@ -69,7 +69,7 @@ struct ArtifactModel {
   Eigen::Vector2d pixel{0, 0};              // kStatic: the fixed pixel [px]
   double flare_m = 0.0;                     // kFlareMotion: p = c + m (s - c) + offset n
   double flare_offset_px = 0.0;
-  Eigen::Vector3d ground_ecef{0, 0, 0};     // kGround: the fixed ground point [m]
+  Eigen::Vector3d ground_ecef{0, 0, 0};  // kGround: the fixed ground point [m]
 };
 
 struct Track {
@@ -80,18 +80,18 @@ struct Track {
   std::int64_t first_frame = 0;
   core::UtcNs first_utc = 0;
   core::UtcNs last_hit_utc = 0;
-  int age_frames = 0;           // frames since creation, including this one
-  int hits = 0;                 // measurements that updated the filter
-  int masked = 0;               // associated measurements inside the flare mask
-  int consecutive_misses = 0;   // frames without a hit
-  std::uint64_t hit_bits = 0;   // bit k: a hit k frames ago
+  int age_frames = 0;          // frames since creation, including this one
+  int hits = 0;                // measurements that updated the filter
+  int masked = 0;              // associated measurements inside the flare mask
+  int consecutive_misses = 0;  // frames without a hit
+  std::uint64_t hit_bits = 0;  // bit k: a hit k frames ago
   bool hit_this_frame = false;
   bool associated_this_frame = false;  // hit or masked measurement
   std::deque<HitRecord> history;       // newest last, at most TrackingConfig::history_hits
   // Attributes of the last hit (the report's pixel, camera, score...).
   int last_camera_slot = 0;
   Eigen::Vector2d last_pixel{0, 0};
-  double score = 0.0;      // exponential average of the measurement scores (weight 0.3)
+  double score = 0.0;  // exponential average of the measurement scores (weight 0.3)
   double size_px = 0.0;
   double contrast = 0.0;
   core::Polarity polarity = core::Polarity::kDark;  // the majority of its hits

@@ -192,8 +192,8 @@ core::Result<TrackReport> track_from_json(const nlohmann::json& j, const std::st
   r.score = rd.number("score", 0.0, false);
   r.size_px = rd.number("size_px", 0.0, false);
   r.contrast = rd.number("contrast", 0.0, false);
-  r.polarity = rd.text("polarity", false) == "bright" ? core::Polarity::kBright
-                                                      : core::Polarity::kDark;
+  r.polarity =
+      rd.text("polarity", false) == "bright" ? core::Polarity::kBright : core::Polarity::kDark;
   if (const json* d = rd.field("detectors", false); d && d->is_array()) {
     for (const json& e : *d) {
       for (int k = 0; k < 2; ++k) {
@@ -216,8 +216,8 @@ core::Result<TrackReport> track_from_json(const nlohmann::json& j, const std::st
       const std::string reason = rr.text("reason");
       const auto rs = reject_from_name(reason);
       if (!rr.failed() && (!rs || *rs == RejectReason::kNone)) {
-        rr.fail("rejection.reason", "is '" + reason +
-                                        "', expected static, ground, flare_mask or flare_motion");
+        rr.fail("rejection.reason",
+                "is '" + reason + "', expected static, ground, flare_mask or flare_motion");
       }
       if (rs) r.rejection.reason = *rs;
       r.rejection.frame_index = rr.integer("frame");

@@ -5,10 +5,9 @@
 
 #include <filesystem>
 #include <istream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "core/result.h"
 #include "tracking/track_report.h"
@@ -27,6 +26,7 @@ core::Result<TrackReport> track_from_json(const nlohmann::json& j, const std::st
 
 // Reads a whole file; blank lines are skipped.
 core::Result<std::vector<TrackReport>> read_tracks_jsonl(const std::filesystem::path& file);
-core::Result<std::vector<TrackReport>> parse_tracks_jsonl(std::istream& in, const std::string& name);
+core::Result<std::vector<TrackReport>> parse_tracks_jsonl(std::istream& in,
+                                                          const std::string& name);
 
 }  // namespace aotrack::tracking

@@ -19,11 +19,11 @@ struct TrackReport {
   core::UtcNs utc_ns = 0;
   std::int64_t id = 0;
   TrackStatus status = TrackStatus::kTentative;
-  bool valid = false;  // confirmed or coasting, and not rejected
-  Eigen::Vector3d bearing_ned{1, 0, 0};  // unit
-  Eigen::Vector3d rate_ned{0, 0, 0};     // du/dt [rad/s]
-  double azimuth_rad = 0.0;              // [0, 2 pi) from north, eastward
-  double elevation_rad = 0.0;            // up positive
+  bool valid = false;                      // confirmed or coasting, and not rejected
+  Eigen::Vector3d bearing_ned{1, 0, 0};    // unit
+  Eigen::Vector3d rate_ned{0, 0, 0};       // du/dt [rad/s]
+  double azimuth_rad = 0.0;                // [0, 2 pi) from north, eastward
+  double elevation_rad = 0.0;              // up positive
   std::optional<double> azimuth_rate_rps;  // undefined at the vertical
   double elevation_rate_rps = 0.0;
   double sigma_rad = 0.0;  // largest bearing standard deviation
@@ -53,7 +53,7 @@ struct TrackerFrameStats {
   int associated = 0;           // measurements assigned to a track
   int new_tracks = 0;
   int deleted_tracks = 0;
-  bool attitude_valid = true;   // false: the frame's detections were not used
+  bool attitude_valid = true;  // false: the frame's detections were not used
 };
 
 struct TrackerOutput {

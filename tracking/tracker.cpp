@@ -108,7 +108,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   std::vector<char> gated_by_any(meas.size(), 0);
   // Frame camera index of each registry slot (-1: not in this frame).
   std::vector<int> frame_camera(camera_ids_.size(), -1);
-  for (std::size_t c = 0; c < slots.size(); ++c) frame_camera[static_cast<std::size_t>(slots[c])] = static_cast<int>(c);
+  for (std::size_t c = 0; c < slots.size(); ++c)
+    frame_camera[static_cast<std::size_t>(slots[c])] = static_cast<int>(c);
   const double art_gate = config_.gating.artifact_gate_px;
   for (int i = 0; i < nt; ++i) {
     const Track& t = tracks_[static_cast<std::size_t>(i)];
@@ -129,8 +130,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
       } else {
         const Innovation in = t.filter.innovation(meas[j].ray_ned, meas[j].cov_ned);
         g.mahalanobis2 = in.mahalanobis2;
-        g.feasible = in.mahalanobis2 <= config_.gating.gate_chi2 &&
-                     in.residual.norm() <= max_residual;
+        g.feasible =
+            in.mahalanobis2 <= config_.gating.gate_chi2 && in.residual.norm() <= max_residual;
         if (meas[j].polarity != t.polarity) g.mahalanobis2 += config_.gating.polarity_change_cost;
       }
       if (g.feasible) gated_by_any[j] = 1;
@@ -217,8 +218,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     const Measurement& m = meas[static_cast<std::size_t>(j)];
     Track t;
     t.id = next_id_++;
-    t.filter = BearingFilter(m.ray_ned, m.cov_ned,
-                             core::deg2rad(config_.noise.initial_rate_sigma_dps));
+    t.filter =
+        BearingFilter(m.ray_ned, m.cov_ned, core::deg2rad(config_.noise.initial_rate_sigma_dps));
     t.first_frame = frame.frame_index;
     t.first_utc = frame.utc_ns;
     t.last_hit_utc = frame.utc_ns;
@@ -353,8 +354,9 @@ void Tracker::run_filters(Track& t, std::int64_t frame_index) {
       std::snprintf(buf, sizeof buf, "%d of its last %d measurements in the flare mask", n_masked,
                     n_recent);
       reject(RejectReason::kFlareMask, buf);
-      if (!flare_model() && static_filter(in_camera, camera, config_.static_filter)
-                                    .artifact_residual <= config_.gating.artifact_gate_px) {
+      if (!flare_model() &&
+          static_filter(in_camera, camera, config_.static_filter).artifact_residual <=
+              config_.gating.artifact_gate_px) {
         static_model();
       }
       return;

@@ -92,8 +92,8 @@ std::vector<std::string> TrackingConfig::validate() const {
   c.range("flare_filter.min_residual_ratio", flare_filter.min_residual_ratio, 1.0, 1000.0);
 
   c.int_range("history_hits", history_hits, 2, 1000);
-  const int need = std::max({static_filter.min_hits, ground_filter.min_hits,
-                             flare_filter.min_hits, flare_filter.mask_window});
+  const int need = std::max({static_filter.min_hits, ground_filter.min_hits, flare_filter.min_hits,
+                             flare_filter.mask_window});
   c.require(history_hits >= need, "history_hits = " + std::to_string(history_hits) +
                                       " must be at least every filter's min_hits (" +
                                       std::to_string(need) + ")");

@@ -68,8 +68,9 @@ TEST(FlareCli, FindsTheLineOfASyntheticFrameWithoutMeta) {
 TEST(FlareCli, UsesTheSunWhenGivenTheMeta) {
   test::SyntheticScene s;
   const std::string png = synthetic_png(s);
-  const std::string meta = " --utc 2022-08-25T14:45:00Z --lat 46.95 --lon 7.45 --alt 2286 "
-                           "--roll 3 --pitch 2 --yaw 245";
+  const std::string meta =
+      " --utc 2022-08-25T14:45:00Z --lat 46.95 --lon 7.45 --alt 2286 "
+      "--roll 3 --pitch 2 --yaw 245";
   const auto r = run_command(kBin + " flare --image " + png + " --hfov-deg 60" + meta);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
@@ -117,8 +118,9 @@ TEST(FlareCli, FollowsTheGhostChainsOfRealAotFrames) {
     double tol_deg;
   };
   for (const Case& c : {Case{"sun_heli_a", 126.0, 3.0}, Case{"sun_coast", 95.7, 2.0}}) {
-    const auto r = run_command(kBin + " flare --image " + (dir / (std::string(c.name) + ".png")).string() +
-                               " --hfov-deg 67.8");
+    const auto r =
+        run_command(kBin + " flare --image " + (dir / (std::string(c.name) + ".png")).string() +
+                    " --hfov-deg 67.8");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     EXPECT_EQ(j.at("method"), "sun_in_frame") << c.name;

@@ -85,9 +85,9 @@ TEST(EvalCli, TracksReportsTheFirstValidTrackAsJsonAndMarkdown) {
   const fs::path seq = make_sequence();
   const fs::path tracks = write_tracks("eval_cli_tracks.jsonl");
   const fs::path md = fs::path(::testing::TempDir()) / "eval_cli.md";
-  const auto r = test::run_command(std::string(AOTRACK_BINARY) + " eval tracks --sequence " +
-                                   seq.string() + " --tracks " + tracks.string() +
-                                   " --markdown-out " + md.string());
+  const auto r =
+      test::run_command(std::string(AOTRACK_BINARY) + " eval tracks --sequence " + seq.string() +
+                        " --tracks " + tracks.string() + " --markdown-out " + md.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   const auto& first = j["intruders"][0]["first_valid_track"];
@@ -100,8 +100,9 @@ TEST(EvalCli, TracksReportsTheFirstValidTrackAsJsonAndMarkdown) {
   s << in.rdbuf();
   EXPECT_NE(s.str().find("| A | 1950 m |"), std::string::npos) << s.str();
 
-  const auto m = test::run_command(std::string(AOTRACK_BINARY) + " eval tracks --markdown --sequence " +
-                                   seq.string() + " --tracks " + tracks.string());
+  const auto m =
+      test::run_command(std::string(AOTRACK_BINARY) + " eval tracks --markdown --sequence " +
+                        seq.string() + " --tracks " + tracks.string());
   EXPECT_EQ(m.exit_code, 0);
   EXPECT_NE(m.out.find("| A | 1950 m |"), std::string::npos) << m.out;
 }

@@ -80,8 +80,8 @@ TEST(FlareDetector, RefinementConvergesFromInitialErrorsOfSeveralDegrees) {
     for (double err : {-4.0, -2.5, 2.5, 4.0}) {
       auto r = det.detect(img, s.camera(), test::sun_with_error(s, deg2rad(err)), nullptr);
       ASSERT_TRUE(r.ok());
-      EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_initial_rad, s.alpha_rad)),
-                  std::abs(err), 1e-6);
+      EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_initial_rad, s.alpha_rad)), std::abs(err),
+                  1e-6);
       EXPECT_TRUE(r->converged) << "alpha " << alpha_true << " error " << err;
       EXPECT_GE(r->iterations, 2) << "an error of " << err << " deg needs a refinement step";
       EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true << " error " << err;
@@ -165,8 +165,8 @@ TEST(FlareDetector, ProcessesOnlyTheWindowOnTheSunPath) {
   s.sun_distance_px = 1000;
   s.ghosts = test::ghost_chain(0.6);
   const cv::Mat a = test::render_scene(s);
-  s.blobs.push_back({s.c() + 400.0 * Eigen::Vector2d(std::sin(s.alpha_rad), std::cos(s.alpha_rad)),
-                     10, 80});
+  s.blobs.push_back(
+      {s.c() + 400.0 * Eigen::Vector2d(std::sin(s.alpha_rad), std::cos(s.alpha_rad)), 10, 80});
   const cv::Mat b = test::render_scene(s);
   auto det = make_detector();
   auto ra = det.detect(a, s.camera(), test::sun_with_error(s, 0.0), nullptr);

@@ -73,8 +73,8 @@ TEST(WindowStrip, HoldsExactlyTheWindowPixelsUnchangedAtEveryAngle) {
       for (int u = 0; u < w; ++u) {
         if (std::abs(win.offset({u, v})) <= 0.5 * win.width_px - 1.0) {
           ++inside;
-          EXPECT_EQ(seen.at<std::uint8_t>(v, u), 1) << "missing (" << u << ", " << v << ") at "
-                                                    << deg << " deg";
+          EXPECT_EQ(seen.at<std::uint8_t>(v, u), 1)
+              << "missing (" << u << ", " << v << ") at " << deg << " deg";
         }
       }
     }
@@ -110,8 +110,9 @@ TEST(FlareMask, ContainsAndRendersItsDiscs) {
     for (int u = 0; u < 64; ++u) {
       const bool in = mask.contains({u, v});
       // Rasterisation may differ from the exact disc on the boundary only.
-      const bool near_edge = std::abs((Eigen::Vector2d(u, v) - Eigen::Vector2d(20, 10)).norm() - 5) < 1 ||
-                             std::abs((Eigen::Vector2d(u, v) - Eigen::Vector2d(50.5, 30.25)).norm() - 3) < 1;
+      const bool near_edge =
+          std::abs((Eigen::Vector2d(u, v) - Eigen::Vector2d(20, 10)).norm() - 5) < 1 ||
+          std::abs((Eigen::Vector2d(u, v) - Eigen::Vector2d(50.5, 30.25)).norm() - 3) < 1;
       if (in != (out.at<std::uint8_t>(v, u) == 255) && !near_edge) ++disagree;
     }
   }

@@ -59,8 +59,9 @@ TEST(LineFit, HuberLimitsTheInfluenceOfAnOutlier) {
 TEST(LineFit, WeightsPullTowardHeavyPoints) {
   const Eigen::Vector2d c(0, 0);
   // Two points 10 deg apart as seen from c; the heavier one wins.
-  std::vector<WeightedPoint> pts = {{{1000.0 * std::cos(0.0), 0.0}, 1.0},
-                                    {{1000.0 * std::cos(deg2rad(10)), -1000.0 * std::sin(deg2rad(10))}, 9.0}};
+  std::vector<WeightedPoint> pts = {
+      {{1000.0 * std::cos(0.0), 0.0}, 1.0},
+      {{1000.0 * std::cos(deg2rad(10)), -1000.0 * std::sin(deg2rad(10))}, 9.0}};
   const auto fit = fit_line_through_point(pts, c, deg2rad(5), 1e6);
   ASSERT_TRUE(fit.ok);
   EXPECT_GT(rad2deg(fit.alpha_rad), 8.5);

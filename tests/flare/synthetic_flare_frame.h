@@ -18,9 +18,9 @@
 namespace aotrack::test {
 
 struct SyntheticGhost {
-  double m = 0.5;             // position along the line: c + m (s - c)
-  double radius_px = 12.0;    // [px]
-  double intensity = 40.0;    // peak grey levels above the background
+  double m = 0.5;           // position along the line: c + m (s - c)
+  double radius_px = 12.0;  // [px]
+  double intensity = 40.0;  // peak grey levels above the background
 };
 
 struct SyntheticBlob {
@@ -37,14 +37,13 @@ struct SyntheticScene {
   double sun_distance_px = 2000.0;         // |s - c| along (cos alpha, -sin alpha)
   double sun_disk_radius_px = 0.0;         // > 0: a saturated disk at s (when in the image)
   std::vector<SyntheticGhost> ghosts;
-  std::vector<SyntheticBlob> blobs;        // aircraft, blooming, clutter: drawn as given
+  std::vector<SyntheticBlob> blobs;  // aircraft, blooming, clutter: drawn as given
   double noise_sigma = 2.0;
   unsigned seed = 1;
 
   core::CameraModel camera() const {
-    return core::CameraModel(
-        core::Intrinsics::from_hfov(width, height, core::deg2rad(hfov_deg)),
-        Eigen::Matrix3d::Identity());
+    return core::CameraModel(core::Intrinsics::from_hfov(width, height, core::deg2rad(hfov_deg)),
+                             Eigen::Matrix3d::Identity());
   }
   Eigen::Vector2d c() const { return {0.5 * (width - 1), 0.5 * (height - 1)}; }
   Eigen::Vector2d sun_px() const {
@@ -110,7 +109,7 @@ inline flare::SunInCamera sun_with_error(const SyntheticScene& s, double alpha_e
 
 // A typical ghost chain: on both sides of c, from near it to beyond the sun's distance.
 inline std::vector<SyntheticGhost> ghost_chain(double scale = 1.0) {
-  return {{0.25, 10 * scale, 45}, {0.45, 16 * scale, 30}, {-0.2, 8 * scale, 50},
+  return {{0.25, 10 * scale, 45},  {0.45, 16 * scale, 30}, {-0.2, 8 * scale, 50},
           {-0.45, 20 * scale, 28}, {-0.7, 12 * scale, 40}, {0.7, 9 * scale, 45}};
 }
 

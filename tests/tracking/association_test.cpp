@@ -27,7 +27,9 @@ TEST(Gating, MahalanobisGateAcceptsInsideAndRejectsOutside) {
   // S = 2 sigma^2 per axis, so d2 = (k sigma)^2 / (2 sigma^2) = k^2 / 2: the 99.9 % gate (13.82)
   // lies at k = 5.26.
   const Eigen::Matrix3d Q = frame_around(z);
-  const auto at = [&](double k) -> Eigen::Vector3d { return retract(Q, Eigen::Vector2d(0, k * sigma)).col(2); };
+  const auto at = [&](double k) -> Eigen::Vector3d {
+    return retract(Q, Eigen::Vector2d(0, k * sigma)).col(2);
+  };
   EXPECT_LE(f.innovation(at(5.2), cov).mahalanobis2, cfg.gating.gate_chi2);
   EXPECT_GT(f.innovation(at(5.3), cov).mahalanobis2, cfg.gating.gate_chi2);
 }

@@ -42,9 +42,9 @@ TEST(BearingFilter, PredictionFollowsTheGreatCircle) {
 // averages about its dimension over many runs, for a target passing straight overhead (the
 // zenith, where azimuth/elevation filters break), and the rate is recovered.
 TEST(BearingFilter, ConsistentThroughTheZenith) {
-  const double sigma = 5e-4;  // measurement noise [rad]
-  const double rate = 0.05;   // [rad/s]
-  const Eigen::Vector3d axis(0, 1, 0);  // rotating north -> up -> south
+  const double sigma = 5e-4;                           // measurement noise [rad]
+  const double rate = 0.05;                            // [rad/s]
+  const Eigen::Vector3d axis(0, 1, 0);                 // rotating north -> up -> south
   const Eigen::Vector3d u0 = ned_from_azel(0.0, 1.2);  // 69 deg elevation toward north
   std::mt19937_64 rng(7);
   double nees_sum = 0;

@@ -59,7 +59,8 @@ TEST(Bearing, AzimuthElevationRoundTripAndRates) {
       EXPECT_NEAR(core::rad2deg(ae.elevation_rad), el, 1e-9);
       // Numerical rates of a motion of +0.1 deg/s in azimuth and -0.2 deg/s in elevation.
       const double h = 1e-4;
-      const Eigen::Vector3d u2 = ned_from_azel(core::deg2rad(az + 0.1 * h), core::deg2rad(el - 0.2 * h));
+      const Eigen::Vector3d u2 =
+          ned_from_azel(core::deg2rad(az + 0.1 * h), core::deg2rad(el - 0.2 * h));
       const AzElRates r = azel_rates(u, (u2 - u) / h);
       ASSERT_TRUE(r.azimuth_rate_rps.has_value());
       EXPECT_NEAR(core::rad2deg(*r.azimuth_rate_rps), 0.1, 1e-5);

@@ -55,11 +55,11 @@ class PlaneTerrain : public TerrainQuery {
 };
 
 struct Outcome {
-  bool valid_at_end = false;       // the track on the object is valid in the last frame
-  int valid_tracks = 0;            // distinct track ids on the object that were ever valid
-  int tracks = 0;                  // distinct track ids on the object
+  bool valid_at_end = false;  // the track on the object is valid in the last frame
+  int valid_tracks = 0;       // distinct track ids on the object that were ever valid
+  int tracks = 0;             // distinct track ids on the object
   bool ever_valid_after_rejection = false;
-  Rejection rejection;             // of the track on the object in the last frame it had one
+  Rejection rejection;  // of the track on the object in the last frame it had one
 };
 
 // Runs a scene: `pixels(k, meta)` gives the object's pixel in frame k (nullopt: not detected);
@@ -104,39 +104,42 @@ Outcome run(const TrackingConfig& cfg, const core::CameraModel& cam,
   return o;
 }
 
-auto no_flare = [](int, const core::FrameMeta&) { return std::shared_ptr<const flare::FlareResult>(); };
+auto no_flare = [](int, const core::FrameMeta&) {
+  return std::shared_ptr<const flare::FlareResult>();
+};
 
 // ---------------------------------------------------------------- dirt on the lens
 
 TEST(StaticFilter, DirtOnTheLensIsRejectedWhileTheAttitudeChanges) {
   const core::CameraModel cam = make_camera();
-  const Outcome o = run(TrackingConfig{}, cam, wobble,
-                        [](int, const core::FrameMeta&) { return Eigen::Vector2d(700, 400); },
-                        no_flare);
+  const Outcome o = run(
+      TrackingConfig{}, cam, wobble,
+      [](int, const core::FrameMeta&) { return Eigen::Vector2d(700, 400); }, no_flare);
   EXPECT_EQ(o.rejection.reason, RejectReason::kStatic) << o.rejection.detail;
   EXPECT_FALSE(o.valid_at_end);
   EXPECT_FALSE(o.ever_valid_after_rejection);
   EXPECT_LE(o.rejection.frame_index, 20);  // once the attitude moved a world point > 6 px
-  EXPECT_EQ(o.tracks, 1);                   // the rejected track keeps the spot
+  EXPECT_EQ(o.tracks, 1);                  // the rejected track keeps the spot
 }
 
 TEST(StaticFilter, AFixedDirectionIntruderSurvivesTheSameAttitudeChanges) {
   const core::CameraModel cam = make_camera();
   const Eigen::Vector3d d = ned_from_azel(core::deg2rad(3.0), core::deg2rad(4.0));
-  const Outcome o = run(TrackingConfig{}, cam, wobble,
-                        [&](int, const core::FrameMeta& m) -> std::optional<Eigen::Vector2d> {
-                          return pixel_of(cam, m, d);
-                        },
-                        no_flare);
+  const Outcome o = run(
+      TrackingConfig{}, cam, wobble,
+      [&](int, const core::FrameMeta& m) -> std::optional<Eigen::Vector2d> {
+        return pixel_of(cam, m, d);
+      },
+      no_flare);
   EXPECT_EQ(o.rejection.reason, RejectReason::kNone) << o.rejection.detail;
   EXPECT_TRUE(o.valid_at_end);
 }
 
 TEST(StaticFilter, UndecidedInSteadyFlightWhereDirtAndACollisionCourseLookAlike) {
   const core::CameraModel cam = make_camera();
-  const Outcome o = run(TrackingConfig{}, cam, level,
-                        [](int, const core::FrameMeta&) { return Eigen::Vector2d(700, 400); },
-                        no_flare);
+  const Outcome o = run(
+      TrackingConfig{}, cam, level,
+      [](int, const core::FrameMeta&) { return Eigen::Vector2d(700, 400); }, no_flare);
   EXPECT_EQ(o.rejection.reason, RejectReason::kNone);
   EXPECT_TRUE(o.valid_at_end);
 }
@@ -168,11 +171,12 @@ TEST(GroundFilter, AnIntruderOnACollisionCourseAgainstTheGroundSurvives) {
   // Constant bearing 20 deg below the horizon: the ray meets the ground, at a point that moves
   // with the ownship.
   const Eigen::Vector3d d = ned_from_azel(core::deg2rad(4.0), core::deg2rad(-20.0));
-  const Outcome o = run(TrackingConfig{}, cam, wobble,
-                        [&](int, const core::FrameMeta& m) -> std::optional<Eigen::Vector2d> {
-                          return pixel_of(cam, m, d);
-                        },
-                        no_flare, terrain);
+  const Outcome o = run(
+      TrackingConfig{}, cam, wobble,
+      [&](int, const core::FrameMeta& m) -> std::optional<Eigen::Vector2d> {
+        return pixel_of(cam, m, d);
+      },
+      no_flare, terrain);
   EXPECT_EQ(o.rejection.reason, RejectReason::kNone) << o.rejection.detail;
   EXPECT_TRUE(o.valid_at_end);
 }
@@ -189,8 +193,8 @@ struct FlareScene {
   Eigen::Vector2d ghost(const core::FrameMeta& m, double mk) const {
     return c() + mk * (sun_px(m) - c());
   }
-  std::shared_ptr<const flare::FlareResult> result(const core::FrameMeta& m,
-                                                   std::vector<flare::FlareMask::Disc> discs = {}) const {
+  std::shared_ptr<const flare::FlareResult> result(
+      const core::FrameMeta& m, std::vector<flare::FlareMask::Disc> discs = {}) const {
     auto f = std::make_shared<flare::FlareResult>();
     f->principal_point_px = c();
     f->sun_px = sun_px(m);
@@ -215,8 +219,8 @@ TEST(FlareFilter, GhostsMovingWithRollAreRejectedAsFlares) {
           return s.ghost(m, mk);
         },
         [&](int, const core::FrameMeta& m) { return s.result(m); });
-    EXPECT_EQ(o.rejection.reason, RejectReason::kFlareMotion) << "m " << mk << ": "
-                                                                << o.rejection.detail;
+    EXPECT_EQ(o.rejection.reason, RejectReason::kFlareMotion)
+        << "m " << mk << ": " << o.rejection.detail;
     EXPECT_FALSE(o.valid_at_end) << "m " << mk;
     EXPECT_FALSE(o.ever_valid_after_rejection);
     EXPECT_EQ(o.tracks, 1) << "m " << mk;  // the rejected track keeps the ghost
@@ -256,7 +260,8 @@ TEST(FlareFilter, AnIntruderCrossingTheFlareLineSurvives) {
     const Eigen::Matrix3d R_NC = test::R_CN(s.cam, mid).transpose();
     const Eigen::Vector3d d_mid = R_NC * *s.cam.pixel_to_ray(p_mid);
     const Eigen::Vector3d d_off = R_NC * *s.cam.pixel_to_ray(p_mid + n);
-    const Eigen::Vector3d tangent = (d_off - d_mid - (d_off - d_mid).dot(d_mid) * d_mid).normalized();
+    const Eigen::Vector3d tangent =
+        (d_off - d_mid - (d_off - d_mid).dot(d_mid) * d_mid).normalized();
     const Outcome o = run(
         TrackingConfig{}, s.cam, rolling,
         [&](int k, const core::FrameMeta& m) -> std::optional<Eigen::Vector2d> {
@@ -305,8 +310,8 @@ TEST(FlareFilter, MeasurementsInTheFlareMaskRejectTheTrackAndStartNone) {
   Tracker tracker(TrackingConfig{});
   for (int k = 0; k < 10; ++k) {
     const core::FrameMeta m = meta_at(kT0 + k * kFrameNs, level(0), ownship_at(0.1 * k));
-    auto r = tracker.process(frame_input(k, m, s.cam, {detection_at(s.cam, ghost)},
-                                         s.result(m, {{ghost, 15.0}})));
+    auto r = tracker.process(
+        frame_input(k, m, s.cam, {detection_at(s.cam, ghost)}, s.result(m, {{ghost, 15.0}})));
     ASSERT_TRUE(r.ok());
     EXPECT_TRUE(r->tracks.empty());
     EXPECT_EQ(r->stats.masked_measurements, 1);
@@ -323,7 +328,9 @@ TEST(FlareFilter, AnIntruderPassingThroughAFlareDiscSurvives) {
       [&](int k, const core::FrameMeta&) -> std::optional<Eigen::Vector2d> {
         return ghost + Eigen::Vector2d(8.0 * (k - 20), 2.0);
       },
-      [&](int, const core::FrameMeta& m) { return s.result(m, {{ghost, 15.0}}); });
+      [&](int, const core::FrameMeta& m) {
+        return s.result(m, {{ghost, 15.0}});
+      });
   EXPECT_EQ(o.rejection.reason, RejectReason::kNone) << o.rejection.detail;
   EXPECT_TRUE(o.valid_at_end);
 }

@@ -41,8 +41,8 @@ TEST(Fusion, MergesBothDetectorsOnOneObjectAndKeepsSeparateObjectsApart) {
 TEST(Fusion, MergesOneObjectSeenByTwoOverlappingCameras) {
   const core::CameraModel left = make_camera(-20.0), right = make_camera(20.0);
   const Eigen::Vector3d d_ned = ned_from_azel(core::deg2rad(2.0), core::deg2rad(1.0));
-  const core::FrameMeta meta = test::meta_at(test::kT0, core::EulerZYX::from_deg(3, 1, 0),
-                                             test::ownship_at(0));
+  const core::FrameMeta meta =
+      test::meta_at(test::kT0, core::EulerZYX::from_deg(3, 1, 0), test::ownship_at(0));
   const Eigen::Matrix3d R_BN = meta.q_BN.toRotationMatrix();
   std::vector<CameraDetections> cams(2);
   cams[0].camera_id = "left";

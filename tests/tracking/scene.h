@@ -22,10 +22,9 @@ namespace aotrack::tracking::test {
 constexpr core::UtcNs kT0 = 1'700'000'000LL * core::kNsPerSecond;
 constexpr core::UtcNs kFrameNs = 100'000'000;  // 10 Hz
 
-inline core::CameraModel make_camera(double mount_yaw_deg = 0.0, int width = 1280,
-                                     int height = 960, double hfov_deg = 60.0) {
-  const core::Intrinsics k =
-      core::Intrinsics::from_hfov(width, height, core::deg2rad(hfov_deg));
+inline core::CameraModel make_camera(double mount_yaw_deg = 0.0, int width = 1280, int height = 960,
+                                     double hfov_deg = 60.0) {
+  const core::Intrinsics k = core::Intrinsics::from_hfov(width, height, core::deg2rad(hfov_deg));
   return core::CameraModel(k, core::R_CB_from_mount(core::EulerZYX::from_deg(0, 0, mount_yaw_deg)));
 }
 
