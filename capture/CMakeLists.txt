@@ -10,8 +10,13 @@ add_library(aotrack_capture
   attitude_datagram.cpp
   udp_meta_input.cpp
   replay_schedule.cpp
+  v4l2_io.cpp
+  v4l2_convert.cpp
+  v4l2_source.cpp
+  aravis_source.cpp
 )
 target_link_libraries(aotrack_capture
   PUBLIC aotrack_core aotrack_config opencv_core
   PRIVATE nlohmann_json::nlohmann_json
-  PRIVATE opencv_videoio aotrack_warnings)
+  PRIVATE opencv_videoio aotrack_warnings PkgConfig::ARAVIS)
+target_link_libraries(aotrack_capture PRIVATE opencv_imgcodecs)  # V4L2 MJPG decode
