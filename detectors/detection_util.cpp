@@ -97,6 +97,25 @@ double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::Pixel
   return (histogram_quantile(hist, n, 0.9) - histogram_quantile(hist, n, 0.1)) / 2.563;
 }
 
+int local_range(const cv::Mat& image, const cv::Mat& valid, int x, int y, int r) {
+  const int x0 = std::max(0, x - r);
+  const int x1 = std::min(image.cols - 1, x + r);
+  const int y0 = std::max(0, y - r);
+  const int y1 = std::min(image.rows - 1, y + r);
+  int lo = 256;
+  int hi = -1;
+  for (int yy = y0; yy <= y1; ++yy) {
+    const std::uint8_t* row = image.ptr<std::uint8_t>(yy);
+    const std::uint8_t* m = valid.empty() ? nullptr : valid.ptr<std::uint8_t>(yy);
+    for (int xx = x0; xx <= x1; ++xx) {
+      if (m != nullptr && m[xx] == 0) continue;
+      lo = std::min(lo, static_cast<int>(row[xx]));
+      hi = std::max(hi, static_cast<int>(row[xx]));
+    }
+  }
+  return hi < lo ? 0 : hi - lo;
+}
+
 cv::Rect nonzero_rows(const cv::Mat& mask) {
   int first = -1;
   int last = -1;

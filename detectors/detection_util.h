@@ -32,6 +32,10 @@ bool in_mask(const cv::Mat& mask, const core::Detection& d);
 double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box, int gap,
                    int width, std::array<std::uint32_t, 256>& hist);
 
+// max - min [DN] of `image` over the (2r+1)^2 window centred on (x, y), clipped to the frame,
+// counting only pixels where `valid` is non-zero (all when empty); 0 when none qualifies.
+int local_range(const cv::Mat& image, const cv::Mat& valid, int x, int y, int r);
+
 // The full-width band of rows of a CV_8U mask that hold a non-zero pixel; empty when none.
 cv::Rect nonzero_rows(const cv::Mat& mask);
 

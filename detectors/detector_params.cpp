@@ -68,6 +68,7 @@ std::vector<std::string> MorphologicalParams::validate() const {
   c.range("min_clutter_ratio", min_clutter_ratio, 0, 100);
   c.range("clutter_gap_px", clutter_gap_px, 0, 50);
   c.range("clutter_ring_px", clutter_ring_px, 1, 100);
+  if (max_size_factor != 0) c.range("max_size_factor", max_size_factor, 1, 100);
   if (strips != 0) c.range("strips", strips, 1, 256);
   c.noise("noise", noise);
   c.blobs("blobs", blobs);
@@ -96,6 +97,7 @@ std::vector<std::string> DifferencingParams::validate() const {
   c.noise("noise", noise);
   c.range("ground_factor", ground_factor, 1, 20);
   if (response_k_sigma != 0) c.range("response_k_sigma", response_k_sigma, 1, 100);
+  c.range("min_structure_ratio", min_structure_ratio, 0, 100);
   c.blobs("blobs", blobs);
   return e;
 }

@@ -60,6 +60,14 @@ struct MorphologicalParams {
   double min_clutter_ratio = 3.0;
   int clutter_gap_px = 3;
   int clutter_ring_px = 8;
+  // Size test: a top-hat passes whatever is narrower than its element in one direction, so a
+  // thin bright cloud strip or the sky gap between two strips responds along its whole length.
+  // A group whose box is wider than max_size_factor x the element's width, or taller than
+  // max_size_factor x its height (the element of the group's polarity), is not a compact
+  // object the element was chosen for and is dropped. An aircraft outgrows the limit only at
+  // close range (15 px element, factor 2: 30 px, an 11 m wingspan at ~1 km with the 8 MP
+  // camera), where the differencing detector sees it. 0 turns it off; 1..100.
+  double max_size_factor = 2.0;
   // Row strips for the strip-parallel morphology; 0 = one per ~128 rows. 1..256 or 0.
   int strips = 0;
   TileNoiseParams noise;
@@ -123,6 +131,14 @@ struct DifferencingParams {
   // texture beyond the tolerance leaves many responding pixels, this raises the threshold;
   // on clean tiles the response is almost all zero and it changes nothing. 0 = off; 1..100
   double response_k_sigma = 8.0;
+  // Structure test: a pixel whose registered previous frame already held a grey-level step
+  // within the tolerance window (max_r(P) - min_r(P), r = max(1, tolerance_px)) can respond
+  // without anything having moved: thin or sharp structure (cloud strips, edges) changes its
+  // sampled grey level with sub-pixel motion, and the min-max tolerance cannot absorb that. A
+  // blob is kept only if its peak response >= min_structure_ratio x that local range at the
+  // peak. A real object that moved onto plain sky has only noise in that window (an object
+  // that moved less than r leaves no response at all), so it passes. 0 turns it off; 0..100.
+  double min_structure_ratio = 1.0;
   BlobParams blobs;
 
   std::vector<std::string> validate() const;

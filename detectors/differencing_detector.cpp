@@ -203,6 +203,14 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
       ++report.removed_by_flare_mask;
       continue;
     }
+    if (params_.min_structure_ratio > 0) {
+      const int range = local_range(st.warped, st.valid, b.peak_x, b.peak_y,
+                                    std::max(1, params_.tolerance_px));
+      if (d.contrast < params_.min_structure_ratio * range) {
+        ++report.rejected_structure;
+        continue;
+      }
+    }
     out.push_back(d);
   }
   report.detections = static_cast<int>(out.size());

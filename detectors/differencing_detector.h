@@ -22,6 +22,10 @@
 //     leaves many responding pixels. Tiles with too many responding pixels are dropped as
 //     clutter.
 //  5. Connected components and grouping (detectors/blob_extractor.h).
+//  6. Structure test (min_structure_ratio): a blob whose peak response is small against the
+//     grey-level range the registered previous frame had within the tolerance window at the
+//     peak is dropped: thin cloud strips and sharp edges change their sampled grey level under
+//     sub-pixel motion without anything having moved.
 //
 // Not handled: parallax larger than the tolerance (near terrain at low altitude), and objects
 // that move less than about their own size plus r between the frames (a collision course
@@ -62,6 +66,7 @@ struct DifferencingReport {
   double flare_filled_fraction = 0.0;
   BlobCounts counts;
   int removed_by_flare_mask = 0;
+  int rejected_structure = 0;  // blobs failing the structure test (min_structure_ratio)
   int tiles_raised = 0;  // tile classes whose threshold the response-based estimate raised
   int detections = 0;
 };

@@ -127,6 +127,14 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
       ++report.removed_by_flare_mask;
       continue;
     }
+    if (params_.max_size_factor > 0) {
+      const cv::Mat& k = b.polarity == core::Polarity::kDark ? close_kernel_ : open_kernel_;
+      if (b.box.width > params_.max_size_factor * k.cols ||
+          b.box.height > params_.max_size_factor * k.rows) {
+        ++report.rejected_size;
+        continue;
+      }
+    }
     if (params_.min_clutter_ratio > 0) {
       const double spread = ring_spread(image, st.valid, b.box, params_.clutter_gap_px,
                                         params_.clutter_ring_px, st.ring_hist);

@@ -8,7 +8,10 @@
 // estimate (detectors/tile_noise.h), its above-threshold pixels are grouped into connected
 // components, and components are merged by non-maximum suppression (detectors/blob_extractor.h).
 // A group is kept only if its contrast stands out against the grey-level spread in a ring
-// around it (min_clutter_ratio): cloud protrusions and edge fragments fail that. A band of half
+// around it (min_clutter_ratio): cloud protrusions and edge fragments fail that; and only if
+// its box is at most max_size_factor times the element's size: a top-hat passes anything thin
+// in one direction, so a thin cloud strip (or the sky gap between two) responds along its
+// whole length, which a compact object the element was chosen for does not. A band of half
 // the element's size along the frame's edge is not searched (the element is cut off there).
 //
 // Only the rows and columns that hold sky are filtered; the morphology runs in row strips in
@@ -43,6 +46,7 @@ struct MorphologicalReport {
   BlobCounts bright;
   int removed_by_flare_mask = 0;  // groups whose peak or centroid lies in the flare mask
   int rejected_clutter = 0;       // groups failing the local clutter test
+  int rejected_size = 0;          // groups much larger than the element (max_size_factor)
   int detections = 0;
 };
 

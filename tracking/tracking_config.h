@@ -38,7 +38,7 @@ struct GatingConfig {
   double gate_chi2 = 13.82;
   // Hard cap on the residual angle whatever the covariance [deg]: keeps a coasting track, whose
   // covariance has grown, from wandering off along clutter.
-  double max_residual_deg = 0.5;
+  double max_residual_deg = 0.8;
   // Added to the assignment cost when a measurement's polarity (dark/bright) differs from the
   // track's (the majority of its hits): an aircraft keeps its polarity, clutter around it
   // (sunlit cloud puffs, flares) is mostly bright. 0 turns it off.
