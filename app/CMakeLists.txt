@@ -31,11 +31,15 @@ target_link_libraries(aotrack_app_service
 # The daemon: `aotrack run`.
 add_library(aotrack_app_daemon
   run_command.cpp
+  replay_feed.cpp
+  live_feed.cpp
+  live_source.cpp
+  preview_writer.cpp
   track_outputs.cpp
 )
 target_link_libraries(aotrack_app_daemon
   PUBLIC aotrack_app_service aotrack_eval aotrack_capture aotrack_config aotrack_tracking
-         CLI11::CLI11 spdlog::spdlog
+         aotrack_flare CLI11::CLI11 spdlog::spdlog opencv_imgcodecs opencv_imgproc
   PRIVATE aotrack_warnings)
 
 add_executable(aotrack main.cpp)

@@ -70,6 +70,24 @@ std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& 
   o << "aotrack_active_tracks " << s.active_tracks << '\n';
   header(o, "aotrack_valid_tracks", "gauge", "Confirmed tracks that no filter rejected.");
   o << "aotrack_valid_tracks " << s.valid_tracks << '\n';
+  if (s.camera) {
+    header(o, "aotrack_camera_frames_total", "counter", "Live camera frames by outcome.");
+    o << "aotrack_camera_frames_total{outcome=\"delivered\"} " << s.camera->frames << '\n'
+      << "aotrack_camera_frames_total{outcome=\"lost\"} " << s.camera->lost << '\n'
+      << "aotrack_camera_frames_total{outcome=\"error\"} " << s.camera->errors << '\n'
+      << "aotrack_camera_frames_total{outcome=\"size_mismatch\"} " << s.camera->size_mismatch
+      << '\n';
+    header(o, "aotrack_camera_reconnects_total", "counter", "Camera re-opens after a loss.");
+    o << "aotrack_camera_reconnects_total " << s.camera->reconnects << '\n';
+  }
+  if (s.meta) {
+    header(o, "aotrack_meta_datagrams_total", "counter", "Live meta datagrams by outcome.");
+    o << "aotrack_meta_datagrams_total{outcome=\"received\"} " << s.meta->datagrams << '\n'
+      << "aotrack_meta_datagrams_total{outcome=\"rejected\"} " << s.meta->parse_errors << '\n';
+    header(o, "aotrack_meta_samples_total", "counter", "Live meta samples by kind.");
+    o << "aotrack_meta_samples_total{kind=\"nav\"} " << s.meta->nav_samples << '\n'
+      << "aotrack_meta_samples_total{kind=\"attitude\"} " << s.meta->attitude_samples << '\n';
+  }
   header(o, "aotrack_up", "gauge", "Subsystem health, 1 = ok.");
   o << "aotrack_up{subsystem=\"camera\"} " << (s.camera_connected ? 1 : 0) << '\n'
     << "aotrack_up{subsystem=\"meta\"} " << (s.meta_fresh ? 1 : 0) << '\n'
@@ -86,6 +104,17 @@ nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s
   j["dtm_available"] = s.dtm_available;
   j["flare_method"] = s.flare_method;
   j["tracks"] = {{"active", s.active_tracks}, {"valid", s.valid_tracks}};
+  if (s.camera) {
+    j["camera"] = {{"frames", s.camera->frames},         {"lost", s.camera->lost},
+                   {"errors", s.camera->errors},         {"reconnects", s.camera->reconnects},
+                   {"size_mismatch", s.camera->size_mismatch}};
+  }
+  if (s.meta) {
+    j["meta"] = {{"datagrams", s.meta->datagrams},
+                 {"nav_samples", s.meta->nav_samples},
+                 {"attitude_samples", s.meta->attitude_samples},
+                 {"rejected", s.meta->parse_errors}};
+  }
   j["frames"] = {{"submitted", r.submitted},         {"completed", r.completed},
                  {"dropped_input", r.dropped_input}, {"dropped_late", r.dropped_late},
                  {"failed", r.failed},               {"degraded", r.degraded},

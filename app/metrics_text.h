@@ -3,6 +3,8 @@
 // as JSON. No Prometheus C++ client is packaged in Debian 12, so the format is written here.
 
 #include <nlohmann/json.hpp>
+#include <cstdint>
+#include <optional>
 #include <string>
 
 #include "core/pipeline_config.h"
@@ -10,6 +12,13 @@
 namespace aotrack::app {
 
 // Service-level facts beside the pipeline counters.
+struct CameraCounters {
+  std::uint64_t frames = 0, lost = 0, errors = 0, reconnects = 0, size_mismatch = 0;
+};
+struct MetaCounters {
+  std::uint64_t datagrams = 0, nav_samples = 0, attitude_samples = 0, parse_errors = 0;
+};
+
 struct ServiceStatus {
   std::string state = "starting";  // starting | running | degraded | stopping
   std::int64_t active_tracks = 0;
@@ -19,6 +28,8 @@ struct ServiceStatus {
   bool dtm_available = false;  // sky mask and ground-clutter filter from a DTM
   std::string flare_method;    // last frame's flare method: sun | sun_in_frame | image
   std::vector<std::string> faults;  // current degradations, human-readable
+  std::optional<CameraCounters> camera;  // live sources
+  std::optional<MetaCounters> meta;      // live meta inputs
 };
 
 std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& s);

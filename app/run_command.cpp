@@ -1,34 +1,36 @@
 // `aotrack run`: the daemon. A staged real-time pipeline (core/frame_pipeline.h) over the
-// detection chain (eval/frame_chain.h): replay of a recorded flight at real-time speed (or a
-// speed factor, or as fast as possible), tracks out as JSON lines and UDP datagrams, status and
-// metrics over HTTP on localhost, systemd notify, SIGTERM/SIGINT drain, SIGHUP reload.
-#include <pthread.h>
-#include <signal.h>
+// detection chain (eval/frame_chain.h), fed by a recorded flight replayed at real-time speed (or
+// a speed factor, or as fast as possible) or by a live camera (V4L2, Aravis) with live meta over
+// UDP; tracks out as JSON lines and UDP datagrams, status and metrics over HTTP on localhost,
+// systemd notify, SIGTERM/SIGINT drain, SIGHUP reload of the tunables.
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
-#include <iostream>
-#include <map>
-#include <mutex>
-#include <set>
-#include <algorithm>
 #include <fstream>
-#include <thread>
+#include <iostream>
+#include <memory>
+#include <set>
 
 #include "app/command.h"
+#include "app/live_source.h"
 #include "app/metrics_text.h"
+#include "app/preview_writer.h"
 #include "app/rate_limited_log.h"
+#include "app/run_feed.h"
+#include "app/shared_meta_feed.h"
+#include "app/signal_watcher.h"
 #include "app/status_server.h"
 #include "app/systemd_notifier.h"
 #include "app/track_outputs.h"
 #include "capture/replay_schedule.h"
+#include "capture/udp_meta_input.h"
 #include "config/daemon_config.h"
 #include "config/sequence_loader.h"
 #include "core/angles.h"
 #include "core/frame_pipeline.h"
-#include "core/pacer.h"
 #include "eval/eval_report.h"
 #include "eval/frame_chain.h"
 #include "eval/sequence_truth.h"
@@ -49,63 +51,18 @@ struct RunArgs {
   std::int64_t max_frames = 0;
 };
 
-// Signals arrive on one thread (sigwait), never in the middle of a stage.
-class SignalWatcher {
- public:
-  SignalWatcher() {
-    sigemptyset(&set_);
-    for (int s : {SIGINT, SIGTERM, SIGHUP, SIGUSR1}) sigaddset(&set_, s);
-    pthread_sigmask(SIG_BLOCK, &set_, nullptr);  // before any other thread starts
-    thread_ = std::thread([this] {
-      for (;;) {
-        int sig = 0;
-        if (sigwait(&set_, &sig) != 0) continue;
-        if (sig == SIGUSR1) return;  // our own wake-up at exit
-        if (sig == SIGHUP) {
-          reload_.store(true);
-        } else {
-          stop_.store(true);
-        }
-      }
-    });
-  }
-  ~SignalWatcher() {
-    pthread_kill(thread_.native_handle(), SIGUSR1);
-    thread_.join();
-  }
-  bool stop_requested() const { return stop_.load(); }
-  bool take_reload() { return reload_.exchange(false); }
-
- private:
-  sigset_t set_{};
-  std::thread thread_;
-  std::atomic<bool> stop_{false};
-  std::atomic<bool> reload_{false};
-};
-
-// The meta feed shared by the replay thread (pushes) and the prepare stage (reads).
-class SharedMetaFeed {
- public:
-  explicit SharedMetaFeed(core::MetaFeedOptions o) : feed_(o) {}
-  void push_nav(const core::NavSample& s) {
-    std::lock_guard<std::mutex> l(m_);
-    feed_.push_nav(s);
-  }
-  void push_attitude(const core::AttitudeSample& s) {
-    std::lock_guard<std::mutex> l(m_);
-    feed_.push_attitude(s);
-  }
-  core::FrameMeta at(core::UtcNs t) const {
-    std::lock_guard<std::mutex> l(m_);
-    return feed_.at(t);
-  }
-
- private:
-  mutable std::mutex m_;
-  core::MetaFeed feed_;
-};
-
 spdlog::level::level_enum level_of(const std::string& s) { return spdlog::level::from_str(s); }
+
+// The frames' description for a live source: the configured camera (the first of the
+// config's cameras) and the config's DTM, as a sequence without frame tables.
+config::LoadedSequence live_description(const config::DaemonConfig& cfg) {
+  config::LoadedSequence seq;
+  seq.dir = cfg.file.parent_path();
+  seq.description.name = "live";
+  seq.description.cameras.push_back(cfg.cameras.front().spec);
+  if (cfg.dtm) seq.description.dtm = *cfg.dtm;
+  return seq;
+}
 
 int run(const RunArgs& a) {
   SignalWatcher signals;  // first: every thread created later inherits the blocked mask
@@ -133,68 +90,119 @@ int run(const RunArgs& a) {
   if (!cfg.source || cfg.source->location.empty()) {
     return usage_error("run", "--source: no frame source (give --source or `source:` in the config)");
   }
-  if (cfg.source->kind != config::SourceKind::kReplay) {
-    std::cerr << "aotrack run: source '" << (cfg.source->kind == config::SourceKind::kV4l2 ? "v4l2" : "aravis")
-              << ":" << cfg.source->location
-              << "': live cameras are not built into this version yet (replay only)\n";
-    return kExitFailure;
-  }
+  const bool live = cfg.source->kind != config::SourceKind::kReplay;
+  if (live && !a.camera.empty()) return usage_error("run", "--camera: only for a replay source");
   std::cerr << "# aotrack run: effective configuration\n" << config::daemon_config_yaml(cfg) << "\n";
 
-  // --- the recorded flight ---
-  auto seq = config::load_sequence(cfg.source->location);
-  if (!seq) {
-    std::cerr << "aotrack run: " << seq.error().message << '\n';
-    return kExitFailure;
+  // --- the frames: a recorded flight, or a live camera ---
+  config::LoadedSequence seq;
+  if (live) {
+    seq = live_description(cfg);
+  } else {
+    auto loaded = config::load_sequence(cfg.source->location);
+    if (!loaded) {
+      std::cerr << "aotrack run: " << loaded.error().message << '\n';
+      return kExitFailure;
+    }
+    seq = std::move(*loaded);
+    for (const auto& w : seq.warnings) spdlog::warn("{}", w.to_string());
   }
-  for (const auto& w : seq->warnings) spdlog::warn("{}", w.to_string());
   eval::PipelineOptions popt;
   popt.lens_flare_filter = cfg.lens_flare_filter;
   popt.differencing = cfg.differencing;
   popt.use_dtm = true;
-  if (a.max_frames > 0) popt.max_frames = a.max_frames;
+  if (a.max_frames > 0 && !live) popt.max_frames = a.max_frames;
   capture::ReplayOptions ropt;
   if (!a.camera.empty()) {
     ropt.camera = a.camera;
-    auto& cams = seq->description.cameras;
+    auto& cams = seq.description.cameras;
     cams.erase(std::remove_if(cams.begin(), cams.end(),
                               [&](const core::CameraSpec& c) { return c.id != a.camera; }),
                cams.end());
     if (cams.empty()) return usage_error("run", "--camera: '" + a.camera + "' is not in the sequence");
   }
-  auto chain_r = eval::FrameChain::create(*seq, popt);
+  auto chain_r = live ? eval::FrameChain::create_live(seq, popt) : eval::FrameChain::create(seq, popt);
   if (!chain_r) {
     std::cerr << "aotrack run: " << chain_r.error().message << '\n';
     return kExitFailure;
   }
   eval::FrameChain& chain = **chain_r;
-  auto schedule = capture::build_replay_schedule(*seq, ropt);
-  if (!schedule) {
-    std::cerr << "aotrack run: " << schedule.error().message << '\n';
-    return kExitFailure;
+  std::vector<capture::ReplayEvent> schedule;
+  std::unique_ptr<capture::FrameSource> camera;
+  const core::CameraSpec& model = seq.description.cameras.front();
+  if (live) {
+    auto src = open_live_source(*cfg.source, cfg.camera_source, model.intrinsics.width,
+                                model.intrinsics.height);
+    if (!src) {
+      std::cerr << "aotrack run: " << src.error().message << '\n';
+      return kExitFailure;
+    }
+    camera = std::move(*src);
+    spdlog::info("camera {}", camera->describe());
+  } else {
+    auto sched = capture::build_replay_schedule(seq, ropt);
+    if (!sched) {
+      std::cerr << "aotrack run: " << sched.error().message << '\n';
+      return kExitFailure;
+    }
+    schedule = std::move(*sched);
   }
-  // Frame sets are driven by the first camera's frames; the others join by frame index.
-  const std::string& lead_camera = seq->description.cameras[0].id;
-  std::map<std::size_t, std::size_t> set_of_row;  // first camera's row -> set row
-  for (std::size_t r = 0; r < chain.size(); ++r) set_of_row[r] = r;
 
-  const auto& d = seq->description;
-  SharedMetaFeed meta(core::MetaFeedOptions::from(d.nav ? &*d.nav : nullptr,
-                                                  d.attitude ? &*d.attitude : nullptr));
+  // --- meta: the recording's streams (replayed beside the frames), or live UDP inputs ---
+  const auto& d = seq.description;
+  core::MetaFeedOptions mopt =
+      core::MetaFeedOptions::from(d.nav ? &*d.nav : nullptr, d.attitude ? &*d.attitude : nullptr);
+  // Live: the newest sample is held this long past its time (the next one is not in yet).
+  if (live) mopt.edge_tolerance_ns = static_cast<std::int64_t>(cfg.meta.max_age_s * 1e9);
+  SharedMetaFeed meta(mopt);
+  RateLimitedLog rate_log;
+  core::SystemClock clock;
+  std::unique_ptr<capture::UdpMetaInput> meta_input;
+  if (live && (cfg.meta.nmea_port >= 0 || cfg.meta.attitude_port >= 0)) {
+    capture::UdpMetaInputConfig ucfg;
+    ucfg.bind_address = cfg.meta.bind_address;
+    ucfg.nmea_port = cfg.meta.nmea_port;
+    ucfg.attitude_port = cfg.meta.attitude_port;
+    capture::UdpMetaInput::Sink sink;
+    sink.nav = [&](const core::NavSample& s) { meta.push_nav(s); };
+    sink.attitude = [&](const core::AttitudeSample& s) { meta.push_attitude(s); };
+    sink.error = [&](const std::string& e) { rate_log.warn("meta", "meta datagram rejected: " + e); };
+    meta_input = std::make_unique<capture::UdpMetaInput>(ucfg, sink, clock);
+    if (auto s = meta_input->start(); !s) {
+      std::cerr << "aotrack run: " << s.error().message << '\n';
+      return kExitFailure;
+    }
+    spdlog::info("live meta: NMEA on udp {}:{}, attitude on udp {}:{}", ucfg.bind_address,
+                 meta_input->nmea_port(), ucfg.bind_address, meta_input->attitude_port());
+  } else if (live) {
+    spdlog::warn("no live meta input configured (meta.nmea_udp_port / attitude_udp_port): the "
+                 "flare direction is image-only and there is no sky mask");
+  }
+
   TrackOutputs outputs;
   if (auto s = outputs.open(cfg.outputs); !s) {
     std::cerr << "aotrack run: " << s.error().message << '\n';
     return kExitFailure;
   }
+  std::unique_ptr<PreviewWriter> preview;
+  if (cfg.outputs.preview_dir) {
+    preview = std::make_unique<PreviewWriter>(*cfg.outputs.preview_dir, cfg.outputs.preview_every_n);
+    if (auto s = preview->start(); !s) {
+      std::cerr << "aotrack run: " << s.error().message << '\n';
+      return kExitFailure;
+    }
+  }
   std::optional<eval::SequenceTruth> truth;
-  if (auto t = eval::SequenceTruth::load(seq->dir)) truth = std::move(*t);
+  if (!live) {
+    if (auto t = eval::SequenceTruth::load(seq.dir)) truth = std::move(*t);
+  }
   std::vector<tracking::TrackReport> all_reports;  // kept only to score against truth
   std::set<std::int64_t> announced;
   std::atomic<std::int64_t> active_tracks{0}, valid_tracks{0};
-  RateLimitedLog rate_log;
+  std::atomic<bool> last_meta_valid{false};
+  std::atomic<int> last_flare_method{-1};
 
   // --- stages ---
-  core::SystemClock clock;
   core::PipelineStages<eval::FrameSet> st;
   st.decode = [&](core::PipelineFrame<eval::FrameSet>& f, std::string& err) {
     auto s = chain.decode(f.data);
@@ -204,6 +212,10 @@ int run(const RunArgs& a) {
   st.flare = [&](core::PipelineFrame<eval::FrameSet>& f) {
     if (auto s = chain.prepare(f.data, meta.at(f.data.utc_ns)); !s) {
       rate_log.warn("prepare", "frame " + std::to_string(f.data.frame_index) + ": " + s.error().message);
+    }
+    last_meta_valid = f.data.meta.valid();
+    for (const auto& cf : f.data.cameras) {
+      if (cf.flare) last_flare_method = static_cast<int>(cf.flare->method);
     }
   };
   st.detect_morph = [&](core::PipelineFrame<eval::FrameSet>& f) {
@@ -221,6 +233,7 @@ int run(const RunArgs& a) {
       return;
     }
     outputs.write(*r);
+    if (preview) preview->offer(f.data, *r);
     std::int64_t active = 0, valid = 0;
     for (const auto& tr : r->tracks) {
       if (tr.status != tracking::TrackStatus::kDeleted) ++active;
@@ -248,20 +261,42 @@ int run(const RunArgs& a) {
     rate_log.warn("input", "frame " + std::to_string(t.source_index) + " dropped at the input queue");
   };
   core::PipelineConfig pcfg = cfg.pipeline;
-  if (cfg.source->speed == 0) pcfg.deadline_ns = 60'000'000'000;  // as fast as possible: no deadline
+  if (!live && cfg.source->speed == 0) pcfg.deadline_ns = 60'000'000'000;  // as fast as possible
   core::FramePipeline<eval::FrameSet> pipeline(pcfg, st, clock);
 
   // --- service ---
   SystemdNotifier notifier;
   std::unique_ptr<StatusServer> server;
+  LiveFeedCounters live_counters;
   auto service_status = [&] {
     ServiceStatus s;
     s.state = signals.stop_requested() ? "stopping" : "running";
     s.active_tracks = active_tracks.load();
     s.valid_tracks = valid_tracks.load();
-    s.camera_connected = true;
-    s.meta_fresh = true;
+    s.camera_connected = camera ? camera->stats().connected : true;
+    s.meta_fresh = last_meta_valid.load();
     s.dtm_available = chain.terrain_description().rfind("DTM", 0) == 0;
+    if (const int m = last_flare_method.load(); m >= 0) {
+      s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));
+    }
+    if (camera) {
+      const capture::SourceStats cs = camera->stats();
+      s.camera = CameraCounters{cs.frames, cs.lost, cs.errors, cs.reconnects,
+                                live_counters.size_mismatch.load()};
+      if (!cs.connected) s.faults.push_back("camera disconnected; reconnecting");
+    }
+    if (meta_input) {
+      const auto& mc = meta_input->counters();
+      s.meta = MetaCounters{mc.datagrams.load(), mc.nav_samples.load(), mc.attitude_samples.load(),
+                            mc.parse_errors.load()};
+    } else if (live) {
+      s.faults.push_back("no live meta input configured");
+    }
+    if (s.active_tracks >= 0 && !s.meta_fresh && pipeline.report().completed > 0) {
+      s.faults.push_back("meta missing or stale: image-only flare direction, no sky mask");
+    }
+    if (!s.dtm_available) s.faults.push_back("no DTM: ellipsoid horizon");
+    if (!s.faults.empty() && s.state == "running") s.state = "degraded";
     return s;
   };
   if (cfg.status.enabled) {
@@ -276,38 +311,24 @@ int run(const RunArgs& a) {
       spdlog::info("status on http://{}:{}/metrics and /status", cfg.status.bind_address, *p);
     }
   }
-  notifier.ready("replaying " + seq->description.name);
+  notifier.ready(live ? "capturing from " + camera->describe()
+                      : "replaying " + seq.description.name);
 
-  // --- replay ---
-  core::RealSleeper sleeper;
-  core::Pacer pacer(clock, sleeper, cfg.source->speed);
-  // Meta runs ahead of the frames by this much, as on board where the 50-200 Hz attitude and the
-  // GPS arrive while a frame is still being exposed and read out: the frame's own bracketing
-  // samples are in the feed when its flare stage runs.
-  constexpr std::int64_t kMetaLeadNs = 200'000'000;
-  pacer.start(schedule->front().recorded_utc - kMetaLeadNs);
+  // SIGHUP: the tunables (config/aotrack.yaml marks them) take effect without a restart.
   auto last_watchdog = std::chrono::steady_clock::now();
-  std::size_t frames_submitted = 0;
-  bool stopped_early = false;
-  std::vector<capture::ReplayEvent> events = *schedule;
-  for (auto& e : events) {
-    if (e.kind != capture::ReplayEvent::Kind::kFrame) e.recorded_utc -= kMetaLeadNs;
-  }
-  std::stable_sort(events.begin(), events.end(), [](const auto& x, const auto& y) {
-    return x.recorded_utc < y.recorded_utc;
-  });
-  for (const capture::ReplayEvent& e : events) {
-    if (signals.stop_requested()) {
-      stopped_early = true;
-      break;
-    }
+  auto service_tick = [&] {
     if (signals.take_reload()) {
       notifier.reloading();
       auto re = config::load_daemon_config(a.config);
       if (re) {
         spdlog::set_level(level_of(re->log_level));
-        spdlog::info("SIGHUP: reloaded {} (log_level {}); other changes need a restart", a.config,
-                     re->log_level);
+        chain.set_lens_flare_filter(a.no_flare_filter ? false : re->lens_flare_filter);
+        chain.set_differencing(re->differencing);
+        if (preview) preview->set_every_n(re->outputs.preview_every_n);
+        spdlog::info("SIGHUP: reloaded {}: log_level {}, lens_flare_filter {}, differencing {}, "
+                     "preview_every_n {}; other changes need a restart",
+                     a.config, re->log_level, re->lens_flare_filter && !a.no_flare_filter,
+                     re->differencing, re->outputs.preview_every_n);
       } else {
         spdlog::error("SIGHUP: {} not reloaded: {}", a.config, re.error().message);
       }
@@ -318,43 +339,48 @@ int run(const RunArgs& a) {
       notifier.watchdog();
       last_watchdog = std::chrono::steady_clock::now();
     }
-    const core::UtcNs wall = pacer.wait_until(e.recorded_utc);
-    switch (e.kind) {
-      case capture::ReplayEvent::Kind::kNav:
-        meta.push_nav(seq->nav[e.index]);
-        break;
-      case capture::ReplayEvent::Kind::kAttitude:
-        meta.push_attitude(seq->attitude[e.index]);
-        break;
-      case capture::ReplayEvent::Kind::kFrame: {
-        if (seq->description.cameras[e.camera].id != lead_camera) break;  // joins the lead's set
-        const auto it = set_of_row.find(e.index);
-        if (it == set_of_row.end()) break;  // beyond --max-frames
-        if (cfg.source->speed == 0) {
-          // As fast as possible: wait for room instead of dropping.
-          while (pipeline.report().input_depth >= pcfg.input_queue_capacity) {
-            std::this_thread::sleep_for(std::chrono::milliseconds(1));  // leave the cores to the stages
-          }
-        }
-        pipeline.submit(chain.make_set(it->second), wall, e.index);
-        ++frames_submitted;
-        break;
-      }
-    }
+  };
+
+  // --- feed ---
+  FeedContext ctx{pipeline, chain, meta, clock, rate_log,
+                  [&] { return signals.stop_requested(); }, service_tick, a.max_frames};
+  FeedResult fed;
+  if (live) {
+    LiveFeedOptions lopt;
+    lopt.width = model.intrinsics.width;
+    lopt.height = model.intrinsics.height;
+    fed = feed_live(ctx, *camera, lopt, live_counters);
+  } else {
+    ReplayFeedOptions ropts;
+    ropts.speed = cfg.source->speed;
+    ropts.input_queue_capacity = pcfg.input_queue_capacity;
+    ropts.lead_camera = seq.description.cameras[0].id;
+    fed = feed_replay(ctx, seq, std::move(schedule), ropts);
   }
   notifier.stopping();
   pipeline.drain();
   outputs.flush();
+  if (meta_input) meta_input->stop();
+  if (preview) preview->stop();
   if (server) server->stop();
 
   // --- summary ---
   const core::PipelineReport rep = pipeline.report();
   nlohmann::json summary = status_json(rep, service_status());
-  summary["sequence"] = seq->description.name;
-  summary["stopped_early"] = stopped_early;
-  summary["speed"] = cfg.source->speed;
+  summary["sequence"] = seq.description.name;
+  summary["source"] = a.source.empty() ? cfg.source->location : a.source;
+  summary["stopped_early"] = fed.stopped_early;
+  if (!live) summary["speed"] = cfg.source->speed;
   summary["track_lines"] = outputs.lines();
   summary["terrain"] = chain.terrain_description();
+  if (preview) {
+    summary["preview"] = {{"dir", cfg.outputs.preview_dir->string()},
+                          {"written", preview->written()},
+                          {"skipped_busy", preview->skipped_busy()},
+                          {"errors", preview->errors()}};
+  }
+  if (live) summary["clock_replaced"] = live_counters.clock_replaced.load();
+  if (!fed.failure.empty()) summary["failure"] = fed.failure;
   if (truth) {
     const eval::TrackEvaluation ev = eval::evaluate_tracks(*truth, all_reports);
     nlohmann::json intr = nlohmann::json::array();
@@ -378,6 +404,10 @@ int run(const RunArgs& a) {
     out << summary.dump(2) << '\n';
     if (!out) std::cerr << "aotrack run: cannot write " << a.summary_json << '\n';
   }
+  if (!fed.failure.empty()) {
+    std::cerr << "aotrack run: " << fed.failure << '\n';
+    return kExitFailure;
+  }
   return kExitOk;
 }
 
@@ -385,15 +415,16 @@ int run(const RunArgs& a) {
 
 CommandAction add_run_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "run", "The daemon: replay a recorded flight through the staged real-time pipeline");
+      "run", "The daemon: a live camera or a recorded flight through the staged real-time pipeline");
   auto a = std::make_shared<RunArgs>();
   cmd->add_option("--config", a->config, "Daemon configuration (YAML)")->capture_default_str();
   cmd->add_option("--source", a->source,
-                  "Frame source: replay:DIR (v4l2:/dev/videoN and aravis:NAME are not built yet)");
+                  "Frame source: replay:DIR | v4l2:/dev/videoN | aravis:NAME (camera name or serial)");
   cmd->add_option("--speed", a->speed, "Replay speed: realtime | max | a factor such as 2");
   cmd->add_option("--tracks", a->tracks, "Tracks as JSON lines to this file ('-' = stdout)");
   cmd->add_option("--camera", a->camera, "Replay only this camera of the sequence");
-  cmd->add_option("--max-frames", a->max_frames, "Stop after this many frames (0 = all)")
+  cmd->add_option("--max-frames", a->max_frames,
+                  "Stop after this many frames (0 = all; live: frames captured)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_option("--summary-json", a->summary_json, "Also write the closing summary here");
   cmd->add_flag("--no-flare-filter", a->no_flare_filter, "Run without the lens flare filter");

@@ -137,6 +137,7 @@ void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
   }
   // One or more sentences separated by CR/LF.
   std::size_t start = 0;
+  bool any_sentence = false;
   while (start < data.size()) {
     std::size_t end = data.find('\n', start);
     if (end == std::string_view::npos) end = data.size();
@@ -144,6 +145,7 @@ void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
     start = end + 1;
     while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.remove_suffix(1);
     if (line.empty()) continue;
+    any_sentence = true;
     auto fix = parse_nmea(line);
     if (!fix) {
       if (fix.error().message.find("unsupported sentence type") != std::string::npos) {
@@ -167,6 +169,7 @@ void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
     counters_.last_latency_ns.store(received - t, std::memory_order_relaxed);
     if (sink_.nav) sink_.nav(*nav);
   }
+  if (!any_sentence) fail("empty datagram (no NMEA sentence)");
 }
 
 }  // namespace aotrack::capture

@@ -13,6 +13,21 @@ cameras:
 # source: replay:out/demo-sequence
 speed: realtime
 
+# Live camera settings (v4l2: and aravis: sources; replay ignores them).
+camera_source:
+  width: 0                  # 0: the camera model's size (frames must match the model)
+  height: 0
+  roi_x: 0                  # Aravis: region-of-interest offset on the sensor [px]
+  roi_y: 0
+  pixel_format: auto        # V4L2: auto | GREY | Y16 | YUYV | MJPG; Aravis: auto | Mono8 | Mono16
+  frame_rate_hz: 10
+  exposure_us: 0            # 0: leave the camera's setting
+  # gain_db: 6              # unset: leave the camera's setting
+  buffers: 4
+  reconnect_ms: 1000        # retry interval after the camera went away
+  packet_size: 1400         # GigE Vision packet size [bytes]; 0: negotiate
+  fake_interface: false     # Aravis: also list the in-process Fake camera (Fake_1), for testing
+
 pipeline:
   threads: 2                # TBB workers for the stages (the capture thread is extra)
   max_in_flight: 2          # frames inside the stages at once
@@ -26,7 +41,7 @@ meta:
   bind_address: 127.0.0.1
   # nmea_udp_port: 10110    # NMEA 0183 GGA/RMC datagrams
   # attitude_udp_port: 10111  # JSON attitude datagrams (capture/attitude_datagram.h)
-  max_age_s: 1.0            # tunable: older meta is stale -> image-only flare direction
+  max_age_s: 1.0            # older meta is stale -> image-only flare direction (read at start)
 
 # dtm: ../../shared/data/dem/switzerland_elev_1km_robinson.tif
 lens_flare_filter: true     # tunable

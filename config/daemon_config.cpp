@@ -90,6 +90,43 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     c.source->speed = *v;
   }
 
+  if (root.has("camera_source")) {
+    YamlMap m(root.get("camera_source"), name, "camera_source");
+    AOTRACK_CFG_CHECK(m.require_map());
+    LiveCameraConfig& lc = c.camera_source;
+    AOTRACK_CFG_TRY(width, m.opt_integer("width", 0, 65535));
+    AOTRACK_CFG_TRY(height, m.opt_integer("height", 0, 65535));
+    AOTRACK_CFG_TRY(roi_x, m.opt_integer("roi_x", 0, 65535));
+    AOTRACK_CFG_TRY(roi_y, m.opt_integer("roi_y", 0, 65535));
+    AOTRACK_CFG_TRY(format, m.opt_choice("pixel_format",
+                                         {"auto", "GREY", "Y16", "YUYV", "MJPG", "Mono8", "Mono16"}));
+    AOTRACK_CFG_TRY(rate, m.opt_number("frame_rate_hz", 0.1, 1000));
+    AOTRACK_CFG_TRY(exposure, m.opt_number("exposure_us", 0, 10e6));
+    AOTRACK_CFG_TRY(gain, m.opt_number("gain_db", -100, 100));
+    AOTRACK_CFG_TRY(buffers, m.opt_integer("buffers", 2, 32));
+    AOTRACK_CFG_TRY(reconnect, m.opt_integer("reconnect_ms", 10, 600000));
+    AOTRACK_CFG_TRY(packet, m.opt_integer("packet_size", 0, 9000));
+    if (m.has("fake_interface")) {
+      AOTRACK_CFG_TRY(fake, m.boolean("fake_interface"));
+      lc.fake_interface = fake;
+    }
+    AOTRACK_CFG_CHECK(m.finish());
+    if (width) lc.width = static_cast<int>(*width);
+    if (height) lc.height = static_cast<int>(*height);
+    if (roi_x) lc.roi_x = static_cast<int>(*roi_x);
+    if (roi_y) lc.roi_y = static_cast<int>(*roi_y);
+    if (format) lc.pixel_format = *format;
+    if (rate) lc.frame_rate_hz = *rate;
+    if (exposure) lc.exposure_us = *exposure;
+    if (gain) lc.gain_db = *gain;
+    if (buffers) lc.buffers = static_cast<int>(*buffers);
+    if (reconnect) lc.reconnect_ms = static_cast<int>(*reconnect);
+    if (packet) lc.packet_size = static_cast<int>(*packet);
+    if (packet && lc.packet_size != 0 && lc.packet_size < 576) {
+      return m.error("packet_size", "must be 0 (negotiate) or in [576, 9000]");
+    }
+  }
+
   if (root.has("pipeline")) {
     YamlMap p(root.get("pipeline"), name, "pipeline");
     AOTRACK_CFG_CHECK(p.require_map());
@@ -210,6 +247,21 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
     e << YAML::Key << "speed" << YAML::Value
       << (c.source->speed == 0 ? std::string("max") : std::to_string(c.source->speed));
   }
+  const auto& lc = c.camera_source;
+  e << YAML::Key << "camera_source" << YAML::Value << YAML::BeginMap                   //
+    << YAML::Key << "width" << YAML::Value << lc.width                                 //
+    << YAML::Key << "height" << YAML::Value << lc.height                               //
+    << YAML::Key << "roi_x" << YAML::Value << lc.roi_x                                 //
+    << YAML::Key << "roi_y" << YAML::Value << lc.roi_y                                 //
+    << YAML::Key << "pixel_format" << YAML::Value << lc.pixel_format                   //
+    << YAML::Key << "frame_rate_hz" << YAML::Value << lc.frame_rate_hz                 //
+    << YAML::Key << "exposure_us" << YAML::Value << lc.exposure_us                     //
+    << YAML::Key << "gain_db" << YAML::Value
+    << (lc.gain_db ? std::to_string(*lc.gain_db) : std::string("unchanged"))          //
+    << YAML::Key << "buffers" << YAML::Value << lc.buffers                             //
+    << YAML::Key << "reconnect_ms" << YAML::Value << lc.reconnect_ms                   //
+    << YAML::Key << "packet_size" << YAML::Value << lc.packet_size                     //
+    << YAML::Key << "fake_interface" << YAML::Value << lc.fake_interface << YAML::EndMap;
   const auto& p = c.pipeline;
   e << YAML::Key << "pipeline" << YAML::Value << YAML::BeginMap                        //
     << YAML::Key << "threads" << YAML::Value << p.threads                              //

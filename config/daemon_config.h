@@ -35,11 +35,29 @@ struct SourceConfig {
 core::Result<SourceConfig> parse_source(const std::string& text);
 core::Result<double> parse_speed(const std::string& text);  // realtime | max | X > 0
 
+// Settings of a live camera (v4l2: and aravis: sources); replay ignores them. The daemon maps
+// them onto the capture module's V4L2 and Aravis settings.
+struct LiveCameraConfig {
+  int width = 0;   // 0: the camera model's width (frames must match the model)
+  int height = 0;  // 0: the camera model's height
+  int roi_x = 0;   // Aravis: offset of the region of interest on the sensor [px]
+  int roi_y = 0;
+  // auto | GREY | Y16 | YUYV | MJPG (V4L2); auto | Mono8 | Mono16 (Aravis). 16-bit -> 8 by >> 8.
+  std::string pixel_format = "auto";
+  double frame_rate_hz = 10.0;
+  double exposure_us = 0.0;     // 0: leave the camera's setting
+  std::optional<double> gain_db;  // unset: leave the camera's setting
+  int buffers = 4;              // driver / stream buffers
+  int reconnect_ms = 1000;      // retry interval after the camera went away
+  int packet_size = 1400;       // GigE Vision stream packet size [bytes]; 0: negotiate
+  bool fake_interface = false;  // Aravis: also list the in-process Fake camera (Fake_1)
+};
+
 struct MetaInputConfig {
   std::string bind_address = "127.0.0.1";
   int nmea_port = -1;      // -1: off
   int attitude_port = -1;  // -1: off
-  double max_age_s = 1.0;  // tunable: older meta is stale -> image-only flare direction
+  double max_age_s = 1.0;  // older meta is stale -> image-only flare direction (read at start)
 };
 
 struct OutputConfig {
@@ -59,6 +77,7 @@ struct DaemonConfig {
   std::filesystem::path file;  // where it was loaded from
   std::vector<DaemonCamera> cameras;
   std::optional<SourceConfig> source;  // overridden by --source
+  LiveCameraConfig camera_source;
   core::PipelineConfig pipeline;
   MetaInputConfig meta;
   std::optional<std::filesystem::path> dtm;

@@ -2,6 +2,7 @@
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
+#include <atomic>
 #include <chrono>
 #include <map>
 #include <mutex>
@@ -60,6 +61,9 @@ struct FrameChain::Impl {
   std::optional<detectors::DifferencingDetector> diff;
   std::optional<tracking::Tracker> tracker;
   std::vector<Lane> lanes;
+  // Tunables switched at run time (SIGHUP); read by prepare() and detect_diff().
+  std::atomic<bool> lens_flare_filter{true};
+  std::atomic<bool> differencing{true};
   PipelineRunStats st;
   std::mutex stats_mutex;  // stage times are recorded from concurrent steps
   // Frame readers are not thread-safe: one set per thread, opened on first use.
@@ -80,10 +84,22 @@ FrameChain::~FrameChain() = default;
 
 core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::LoadedSequence& seq,
                                                              const PipelineOptions& opt) {
+  return create_chain(seq, opt, false);
+}
+
+core::Result<std::unique_ptr<FrameChain>> FrameChain::create_live(
+    const config::LoadedSequence& seq, const PipelineOptions& opt) {
+  return create_chain(seq, opt, true);
+}
+
+core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
+    const config::LoadedSequence& seq, const PipelineOptions& opt, bool live) {
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
   m.seq = &seq;
   m.opt = opt;
+  m.lens_flare_filter = opt.lens_flare_filter;
+  m.differencing = opt.differencing;
   m.tcfg = opt.tracking;
   m.tcfg.flare_filter.enabled = m.tcfg.flare_filter.enabled && opt.lens_flare_filter;
   if (auto e = m.tcfg.validate(); !e.empty()) return core::Error{"tracking: " + join(e)};
@@ -99,7 +115,15 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::Loade
   // Terrain: the sequence's DTM (heights corrected to the ellipsoid when the EGM96 grid is
   // there, as the simulator does), else the ellipsoid.
   if (opt.use_dtm && !desc.dtm.empty()) {
-    const std::string path = seq.resolve(desc.dtm).string();
+    std::string path = seq.resolve(desc.dtm).string();
+    std::string where;
+    if (!std::filesystem::exists(path) && desc.dtm.is_relative() &&
+        std::filesystem::exists(desc.dtm)) {
+      // sequence.yaml should hold it relative to the sequence directory; some writers put it
+      // relative to where they ran. Say so rather than fail or silently use the ellipsoid.
+      path = desc.dtm.string();
+      where = " (resolved against the working directory, not the sequence directory)";
+    }
     terrain::DtmOptions dopt;
     dopt.vertical = terrain::VerticalDatum::kEllipsoidEgm96;
     auto d = terrain::Dtm::open(path, dopt);
@@ -109,7 +133,7 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::Loade
     }
     if (!d) return core::Error{"DTM " + path + ": " + d.error().message};
     m.dtm = *d;
-    m.st.terrain = "DTM " + path;
+    m.st.terrain = "DTM " + path + where;
   } else {
     m.st.terrain = "WGS84 ellipsoid (no DTM)";
   }
@@ -128,17 +152,21 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::Loade
     Lane& lane = m.lanes[c];
     lane.spec = &desc.cameras[c];
     lane.model = lane.spec->model();
-    const auto ts = seq.timestamps.find(lane.spec->id);
-    if (ts == seq.timestamps.end()) {
-      return core::Error{seq.dir.string() + ": camera '" + lane.spec->id + "' has no frame table"};
+    if (!live) {
+        const auto ts = seq.timestamps.find(lane.spec->id);
+      if (ts == seq.timestamps.end()) {
+        return core::Error{seq.dir.string() + ": camera '" + lane.spec->id +
+                           "' has no frame table"};
+      }
+      lane.table = &ts->second;
+      for (std::size_t r = 0; r < ts->second.size(); ++r) {
+        lane.row_of_index[ts->second[r].frame_index] = r;
+      }
+      // Fail early on an unreadable frame folder or video.
+      auto probe =
+          capture::FrameReader::open(seq.dir, *lane.spec, ts->second, core::FrameDepth::k8);
+      if (!probe) return probe.error();
     }
-    lane.table = &ts->second;
-    for (std::size_t r = 0; r < ts->second.size(); ++r) {
-      lane.row_of_index[ts->second[r].frame_index] = r;
-    }
-    // Fail early on an unreadable frame folder or video.
-    auto probe = capture::FrameReader::open(seq.dir, *lane.spec, ts->second, core::FrameDepth::k8);
-    if (!probe) return probe.error();
     auto masker = terrain::SkyMasker::create(lane.model);
     if (!masker) {
       return core::Error{"sky mask, camera " + lane.spec->id + ": " + masker.error().message};
@@ -153,6 +181,7 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::Loade
 }
 
 std::size_t FrameChain::size() const {
+  if (impl_->lanes[0].table == nullptr) return 0;  // live
   std::size_t n = impl_->lanes[0].table->size();
   if (impl_->opt.max_frames) n = std::min<std::size_t>(n, static_cast<std::size_t>(*impl_->opt.max_frames));
   return n;
@@ -173,6 +202,20 @@ FrameSet FrameChain::make_set(std::size_t row) const {
   return s;
 }
 
+FrameSet FrameChain::make_live_set(std::int64_t frame_index, core::UtcNs utc_ns,
+                                   std::vector<cv::Mat> images) const {
+  FrameSet s;
+  s.frame_index = frame_index;
+  s.utc_ns = utc_ns;
+  s.cameras.resize(impl_->lanes.size());
+  for (std::size_t c = 0; c < impl_->lanes.size() && c < images.size(); ++c) {
+    if (images[c].empty()) continue;
+    s.cameras[c].present = true;
+    s.cameras[c].image = std::move(images[c]);
+  }
+  return s;
+}
+
 core::Status FrameChain::decode(FrameSet& set) const {
   Impl& m = *impl_;
   const auto t0 = SteadyClock::now();
@@ -181,6 +224,12 @@ core::Status FrameChain::decode(FrameSet& set) const {
   for (std::size_t c = 0; c < m.lanes.size(); ++c) {
     CameraFrame& cf = set.cameras[c];
     if (!cf.present) continue;
+    if (m.lanes[c].table == nullptr) {  // live: the source decoded it
+      if (cf.image.type() != CV_8UC1) {
+        return core::Error{"camera " + m.lanes[c].spec->id + ": live frame is not 8-bit mono"};
+      }
+      continue;
+    }
     if (!readers[c]) {
       auto r = capture::FrameReader::open(m.seq->dir, *m.lanes[c].spec, *m.lanes[c].table,
                                           core::FrameDepth::k8);
@@ -218,11 +267,12 @@ core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
   }
   m.add_time("sky", t0);
   t0 = SteadyClock::now();
+  const bool lff = m.lens_flare_filter.load(std::memory_order_relaxed);
   for (std::size_t c = 0; c < m.lanes.size(); ++c) {
     Lane& lane = m.lanes[c];
     CameraFrame& cf = set.cameras[c];
     if (!cf.present) continue;
-    if (m.opt.lens_flare_filter) {
+    if (lff) {
       std::optional<flare::SunInCamera> sun;
       if (meta.valid()) {
         const flare::SunObserver obs{core::rad2deg(meta.position.lat_rad),
@@ -245,7 +295,7 @@ core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
     lane.prev_R_BN = meta.attitude_valid ? std::optional<Eigen::Matrix3d>(R_BN) : std::nullopt;
     lane.prev_index = set.frame_index;
   }
-  if (m.opt.lens_flare_filter) m.add_time("flare", t0);
+  if (lff) m.add_time("flare", t0);
   return core::ok_status();
 }
 
@@ -266,7 +316,8 @@ core::Status FrameChain::detect_morph(FrameSet& set) {
 
 core::Status FrameChain::detect_diff(FrameSet& set) {
   Impl& m = *impl_;
-  if (!m.opt.differencing || set.skip_differencing || !set.meta.attitude_valid) {
+  if (!m.differencing.load(std::memory_order_relaxed) || set.skip_differencing ||
+      !set.meta.attitude_valid) {
     return core::ok_status();
   }
   const auto t0 = SteadyClock::now();
@@ -319,6 +370,9 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
 
 const PipelineRunStats& FrameChain::stats() const { return impl_->st; }
 const std::string& FrameChain::terrain_description() const { return impl_->st.terrain; }
+void FrameChain::set_lens_flare_filter(bool on) { impl_->lens_flare_filter = on; }
+void FrameChain::set_differencing(bool on) { impl_->differencing = on; }
+
 const PipelineOptions& FrameChain::options() const { return impl_->opt; }
 
 }  // namespace aotrack::eval

@@ -64,11 +64,19 @@ class FrameChain {
   // chain. Fails with the reason on an invalid configuration or unreadable DTM.
   static core::Result<std::unique_ptr<FrameChain>> create(const config::LoadedSequence& seq,
                                                           const PipelineOptions& options);
+  // A live source: the cameras come from seq.description (seq.dir resolves its DTM path); there
+  // are no frame tables, size() is 0 and sets come from make_live_set().
+  static core::Result<std::unique_ptr<FrameChain>> create_live(const config::LoadedSequence& seq,
+                                                               const PipelineOptions& options);
   ~FrameChain();
 
   // Frame sets in order of the first camera's frame table.
   std::size_t size() const;
-  FrameSet make_set(std::size_t row) const;
+  FrameSet make_set(std::size_t row) const;  // recorded chains only
+  // A set of live frames: images[c] is camera c's frame (CV_8UC1, already decoded; empty = no
+  // frame from that camera at this instant). decode() then only checks it.
+  FrameSet make_live_set(std::int64_t frame_index, core::UtcNs utc_ns,
+                         std::vector<cv::Mat> images) const;
 
   core::Status decode(FrameSet& set) const;
   // meta: the pose at the set's time (the caller owns the meta feed: a file's, or a live one).
@@ -77,6 +85,12 @@ class FrameChain {
   core::Status detect_diff(FrameSet& set);
   core::Result<tracking::TrackerOutput> track(FrameSet& set);
 
+  // Tunables (the daemon's SIGHUP reload), safe to call while steps run; they take effect from
+  // the next prepare() / detect_diff(). The tracker's flare-motion filter keeps the setting the
+  // chain was created with.
+  void set_lens_flare_filter(bool on);
+  void set_differencing(bool on);
+
   const PipelineRunStats& stats() const;  // counts; valid when no step is running
   const std::string& terrain_description() const;
   const PipelineOptions& options() const;
@@ -84,6 +98,9 @@ class FrameChain {
  private:
   struct Impl;
   explicit FrameChain(std::unique_ptr<Impl> impl);
+  static core::Result<std::unique_ptr<FrameChain>> create_chain(const config::LoadedSequence& seq,
+                                                                const PipelineOptions& options,
+                                                                bool live);
   std::unique_ptr<Impl> impl_;
 };
 

@@ -133,5 +133,28 @@ TEST(UdpMetaInput, BindErrorNamesAddressAndPort) {
   EXPECT_NE(r.error().message.find("not-an-ip"), std::string::npos);
 }
 
+// Every datagram is accounted for: a sample, an ignored sentence, or a counted parse error.
+TEST(UdpMetaInput, EveryDatagramIsCounted) {
+  core::ManualClock clock(1'661'438'700'000'000'000);
+  int samples = 0;
+  UdpMetaInput::Sink sink;
+  sink.nav = [&](const core::NavSample&) { ++samples; };
+  sink.attitude = [&](const core::AttitudeSample&) { ++samples; };
+  UdpMetaInput in(UdpMetaInputConfig{}, sink, clock);
+  const std::string good_gga = nmea("GPGGA,145500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
+  const std::string cases[] = {"", "\r\n\r\n", "   ", "{", "{\"type\":\"attitude\"}",
+                               "$GPGGA,garbage*00", nmea("GPGSV,1,1,00"), good_gga};
+  for (const std::string& d : cases) {
+    const auto& c = in.counters();
+    const std::uint64_t e0 = c.parse_errors, i0 = c.ignored_sentences;
+    const int s0 = samples;
+    in.handle_datagram(d, true, clock.now());
+    EXPECT_TRUE(samples > s0 || c.parse_errors > e0 || c.ignored_sentences > i0)
+        << "datagram '" << d << "' was neither used nor counted";
+  }
+  EXPECT_EQ(samples, 1);
+  EXPECT_EQ(in.counters().datagrams, 8u);
+}
+
 }  // namespace
 }  // namespace aotrack::capture

@@ -49,6 +49,10 @@ TEST(DaemonConfig, ErrorsNameFileLineKeyAndRange) {
       {"cameras: []\n", "cameras"},
       {"cameras:\n  - id: x\n    file: /nonexistent/cam.yaml\n", "/nonexistent/cam.yaml"},
       {with_camera("lens_flare_filter: maybe\n"), "lens_flare_filter"},
+      {with_camera("camera_source:\n  pixel_format: RGB24\n"), "camera_source.pixel_format"},
+      {with_camera("camera_source:\n  buffers: 1\n"), "camera_source.buffers"},
+      {with_camera("camera_source:\n  packet_size: 100\n"), "576"},
+      {with_camera("camera_source:\n  exposure: 100\n"), "exposure"},
   };
   for (const Case& c : cases) {
     auto r = parse_daemon_config(c.yaml, "cfg.yaml", kConfigDir);
@@ -56,6 +60,22 @@ TEST(DaemonConfig, ErrorsNameFileLineKeyAndRange) {
     EXPECT_NE(r.error().message.find(c.must_contain), std::string::npos)
         << c.yaml << "\n-> " << r.error().message;
   }
+}
+
+TEST(DaemonConfig, LiveCameraSettings) {
+  auto r = parse_daemon_config(with_camera("camera_source:\n  width: 1024\n  height: 768\n"
+                                           "  pixel_format: Mono16\n  gain_db: 6\n"
+                                           "  fake_interface: true\n"),
+                               "cfg.yaml", kConfigDir);
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_EQ(r->camera_source.width, 1024);
+  EXPECT_EQ(r->camera_source.height, 768);
+  EXPECT_EQ(r->camera_source.pixel_format, "Mono16");
+  ASSERT_TRUE(r->camera_source.gain_db);
+  EXPECT_DOUBLE_EQ(*r->camera_source.gain_db, 6.0);
+  EXPECT_TRUE(r->camera_source.fake_interface);
+  EXPECT_EQ(r->camera_source.buffers, 4);  // default kept
+  EXPECT_NE(daemon_config_yaml(*r).find("pixel_format: Mono16"), std::string::npos);
 }
 
 TEST(DaemonConfig, SourceAndSpeedForms) {

@@ -1,3 +1,6 @@
 aotrack_add_test(integration_replay_pipeline_test SOURCES replay_pipeline_test.cpp
                  LIBS nlohmann_json::nlohmann_json)
 add_dependencies(integration_replay_pipeline_test aotrack)
+aotrack_add_test(integration_live_camera_test SOURCES live_camera_test.cpp
+                 LIBS nlohmann_json::nlohmann_json)
+add_dependencies(integration_live_camera_test aotrack)

@@ -1,0 +1,57 @@
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <thread>
+
+#include "app/run_feed.h"
+#include "core/pacer.h"
+
+namespace aotrack::app {
+
+FeedResult feed_replay(FeedContext& ctx, const config::LoadedSequence& seq,
+                       std::vector<capture::ReplayEvent> events, const ReplayFeedOptions& opt) {
+  FeedResult res;
+  if (events.empty()) return res;
+  // Rows of the lead camera's frame table that form sets (all of them up to --max-frames).
+  const std::size_t sets = ctx.chain.size();
+  for (auto& e : events) {
+    if (e.kind != capture::ReplayEvent::Kind::kFrame) e.recorded_utc -= opt.meta_lead_ns;
+  }
+  std::stable_sort(events.begin(), events.end(),
+                   [](const auto& x, const auto& y) { return x.recorded_utc < y.recorded_utc; });
+  core::RealSleeper sleeper;
+  core::Pacer pacer(ctx.clock, sleeper, opt.speed);
+  pacer.start(events.front().recorded_utc);
+  for (const capture::ReplayEvent& e : events) {
+    if (ctx.stop_requested()) {
+      res.stopped_early = true;
+      break;
+    }
+    ctx.service_tick();
+    const core::UtcNs wall = pacer.wait_until(e.recorded_utc);
+    switch (e.kind) {
+      case capture::ReplayEvent::Kind::kNav:
+        ctx.meta.push_nav(seq.nav[e.index]);
+        break;
+      case capture::ReplayEvent::Kind::kAttitude:
+        ctx.meta.push_attitude(seq.attitude[e.index]);
+        break;
+      case capture::ReplayEvent::Kind::kFrame: {
+        if (seq.description.cameras[e.camera].id != opt.lead_camera) break;  // joins the lead's
+        if (e.index >= sets) break;                                           // beyond the limit
+        if (opt.speed == 0) {
+          while (ctx.pipeline.report().input_depth >=
+                 static_cast<std::int64_t>(opt.input_queue_capacity)) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));  // leave the cores
+          }
+        }
+        ctx.pipeline.submit(ctx.chain.make_set(e.index), wall, e.index);
+        ++res.frames_submitted;
+        break;
+      }
+    }
+  }
+  return res;
+}
+
+}  // namespace aotrack::app
