@@ -111,6 +111,7 @@ int run(const RunArgs& a) {
   popt.lens_flare_filter = cfg.lens_flare_filter;
   popt.differencing = cfg.differencing;
   popt.use_dtm = true;
+  popt.continue_without_unreadable_dtm = true;  // degraded (ellipsoid horizon), not stopped
   if (a.max_frames > 0 && !live) popt.max_frames = a.max_frames;
   capture::ReplayOptions ropt;
   if (!a.camera.empty()) {
@@ -127,6 +128,10 @@ int run(const RunArgs& a) {
     return kExitFailure;
   }
   eval::FrameChain& chain = **chain_r;
+  if (chain.terrain_description().find("unreadable") != std::string::npos) {
+    spdlog::error("{}; running degraded: ellipsoid horizon for the sky mask and ground filter",
+                  chain.terrain_description());
+  }
   std::vector<capture::ReplayEvent> schedule;
   std::unique_ptr<capture::FrameSource> camera;
   const core::CameraSpec& model = seq.description.cameras.front();
@@ -295,7 +300,11 @@ int run(const RunArgs& a) {
     if (s.active_tracks >= 0 && !s.meta_fresh && pipeline.report().completed > 0) {
       s.faults.push_back("meta missing or stale: image-only flare direction, no sky mask");
     }
-    if (!s.dtm_available) s.faults.push_back("no DTM: ellipsoid horizon");
+    if (!s.dtm_available) {
+      const std::string t = chain.terrain_description();
+      s.faults.push_back(t.find("unreadable") != std::string::npos ? t
+                                                                   : "no DTM: ellipsoid horizon");
+    }
     if (!s.faults.empty() && s.state == "running") s.state = "degraded";
     return s;
   };

@@ -131,9 +131,14 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
       dopt.vertical = terrain::VerticalDatum::kAsStored;
       d = terrain::Dtm::open(path, dopt);
     }
-    if (!d) return core::Error{"DTM " + path + ": " + d.error().message};
-    m.dtm = *d;
-    m.st.terrain = "DTM " + path + where;
+    if (d) {
+      m.dtm = *d;
+      m.st.terrain = "DTM " + path + where;
+    } else if (opt.continue_without_unreadable_dtm) {
+      m.st.terrain = "WGS84 ellipsoid: DTM " + path + " unreadable: " + d.error().message;
+    } else {
+      return core::Error{"DTM " + path + ": " + d.error().message};
+    }
   } else {
     m.st.terrain = "WGS84 ellipsoid (no DTM)";
   }

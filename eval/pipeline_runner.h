@@ -33,6 +33,9 @@ struct PipelineOptions {
   bool lens_flare_filter = true;
   bool differencing = true;
   bool use_dtm = true;  // the sequence's DTM for the sky mask and the ground filter
+  // A DTM that cannot be read: false fails the run (evaluation: the figures would mean something
+  // else); true continues on the ellipsoid and says why in the terrain description (the daemon).
+  bool continue_without_unreadable_dtm = false;
   tracking::TrackingConfig tracking;
   flare::FlareConfig flare;
   detectors::MorphologicalParams morphological;

@@ -159,6 +159,24 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
   EXPECT_EQ(pngs, s["preview"]["written"].get<int>());
 }
 
+TEST_F(LiveCamera, UnreadableDtmDegradesTheServiceInsteadOfStoppingIt) {
+  std::ofstream(dir_ / "broken.tif") << "not a GeoTIFF";
+  const fs::path cfg = write_config("  fake_interface: true\n",
+                                    "dtm: " + (dir_ / "broken.tif").string() + "\n");
+  const auto r = run_command(kBin + " run --config " + cfg.string() +
+                             " --source aravis:Fake_1 --max-frames 3 --summary-json " +
+                             (dir_ / "summary.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.err.find("broken.tif"), std::string::npos) << r.err;
+  const auto s = nlohmann::json::parse(slurp(dir_ / "summary.json"));
+  EXPECT_EQ(s["state"], "degraded") << s.dump(2);
+  EXPECT_FALSE(s["dtm_available"].get<bool>());
+  bool named = false;
+  for (const auto& f : s["faults"]) named = named || f.get<std::string>().find("broken.tif") != std::string::npos;
+  EXPECT_TRUE(named) << s["faults"].dump();
+  EXPECT_EQ(s["frames"]["submitted"], 3);
+}
+
 TEST_F(LiveCamera, MissingV4l2DeviceIsAnErrorNamingIt) {
   const fs::path cfg = write_config("  frame_rate_hz: 10\n", "");
   const auto r = run_command(kBin + " run --config " + cfg.string() +
