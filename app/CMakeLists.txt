@@ -34,12 +34,13 @@ add_library(aotrack_app_daemon
   replay_feed.cpp
   live_feed.cpp
   live_source.cpp
+  horizon_refresher.cpp
   preview_writer.cpp
   track_outputs.cpp
 )
 target_link_libraries(aotrack_app_daemon
   PUBLIC aotrack_app_service aotrack_eval aotrack_capture aotrack_config aotrack_tracking
-         aotrack_flare CLI11::CLI11 spdlog::spdlog opencv_imgcodecs opencv_imgproc
+         aotrack_flare aotrack_terrain CLI11::CLI11 spdlog::spdlog opencv_imgcodecs opencv_imgproc
   PRIVATE aotrack_warnings)
 
 add_executable(aotrack main.cpp)

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -15,6 +16,7 @@
 #include <set>
 
 #include "app/command.h"
+#include "app/horizon_refresher.h"
 #include "app/live_source.h"
 #include "app/metrics_text.h"
 #include "app/preview_writer.h"
@@ -131,6 +133,22 @@ int run(const RunArgs& a) {
   if (chain.terrain_description().find("unreadable") != std::string::npos) {
     spdlog::error("{}; running degraded: ellipsoid horizon for the sky mask and ground filter",
                   chain.terrain_description());
+  }
+  {  // the first-frame costs (buffers, lazy initialisation) now, not on the first deadlines
+    const auto w0 = std::chrono::steady_clock::now();
+    if (auto w = chain.warm_up(); !w) {
+      std::cerr << "aotrack run: " << w.error().message << '\n';
+      return kExitFailure;
+    }
+    spdlog::info("warm-up: {:.0f} ms", std::chrono::duration<double, std::milli>(
+                                           std::chrono::steady_clock::now() - w0).count());
+  }
+  // Paced runs (live, or replay at a real-time speed) recompute the terrain horizon off the
+  // frame path; --speed max keeps the in-place, deterministic horizon of the evaluation.
+  std::unique_ptr<HorizonRefresher> horizon;
+  if (live || cfg.source->speed > 0) {
+    horizon = std::make_unique<HorizonRefresher>(chain.dtm(), terrain::HorizonOptions{});
+    chain.set_horizon_source([h = horizon.get()](const core::Geodetic& g) { return h->at(g); });
   }
   std::vector<capture::ReplayEvent> schedule;
   std::unique_ptr<capture::FrameSource> camera;
@@ -258,6 +276,7 @@ int run(const RunArgs& a) {
     if (f.ticket.fate == core::FrameFate::kFailed) {
       rate_log.warn("decode", "frame " + std::to_string(f.ticket.source_index) + " failed: " + f.ticket.failure);
     } else if (f.ticket.fate == core::FrameFate::kLate) {
+      spdlog::debug("frame {} late at {}", f.ticket.source_index, core::stage_name(f.ticket.late_at));
       rate_log.warn("late", "frame " + std::to_string(f.ticket.source_index) + " dropped: late at " +
                                 core::stage_name(f.ticket.late_at));
     }
@@ -387,6 +406,11 @@ int run(const RunArgs& a) {
                           {"written", preview->written()},
                           {"skipped_busy", preview->skipped_busy()},
                           {"errors", preview->errors()}};
+  }
+  if (horizon) {
+    summary["horizon"] = {{"recomputations", horizon->recomputations()},
+                          {"stale_served", horizon->stale_served()},
+                          {"failures", horizon->failures()}};
   }
   if (live) summary["clock_replaced"] = live_counters.clock_replaced.load();
   if (!fed.failure.empty()) summary["failure"] = fed.failure;

@@ -56,6 +56,7 @@ struct FrameChain::Impl {
   tracking::TrackingConfig tcfg;
   std::shared_ptr<const terrain::Dtm> dtm;
   std::optional<terrain::HorizonCache> horizon;
+  FrameChain::HorizonSource horizon_source;  // replaces `horizon` when set
   std::shared_ptr<tracking::TerrainQuery> terrain_query;
   std::optional<detectors::MorphologicalDetector> morph;
   std::optional<detectors::DifferencingDetector> diff;
@@ -255,8 +256,12 @@ core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
   if (!meta.valid()) ++m.st.frames_without_meta;
   const Eigen::Matrix3d R_BN = meta.q_BN.normalized().toRotationMatrix();
   const terrain::HorizonProfile* profile = nullptr;
+  std::shared_ptr<const terrain::HorizonProfile> held;  // keeps a source's profile alive
   auto t0 = SteadyClock::now();
-  if (meta.nav_valid) {
+  if (meta.nav_valid && m.horizon_source) {
+    held = m.horizon_source(meta.position);
+    profile = held.get();
+  } else if (meta.nav_valid) {
     auto p = m.horizon->at(meta.position);
     if (p) profile = *p;
   }
@@ -301,6 +306,34 @@ core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
     lane.prev_index = set.frame_index;
   }
   if (lff) m.add_time("flare", t0);
+  return core::ok_status();
+}
+
+core::Status FrameChain::warm_up() {
+  Impl& m = *impl_;
+  for (Lane& lane : m.lanes) {
+    const int w = lane.model.intrinsics().width;
+    const int h = lane.model.intrinsics().height;
+    cv::Mat image(h, w, CV_8UC1);
+    for (int y = 0; y < h; ++y) image.row(y).setTo(cv::Scalar(150 - 60 * y / std::max(1, h)));
+    cv::Mat noise(h, w, CV_8UC1);
+    cv::RNG rng(0x5eed);  // fixed: the warm-up is deterministic
+    rng.fill(noise, cv::RNG::NORMAL, 0, 3);
+    cv::add(image, noise, image);
+    const cv::Mat sky(h, w, CV_8UC1, cv::Scalar(255));
+    const cv::Mat no_flare = cv::Mat::zeros(h, w, CV_8UC1);
+    if (lane.flare) {
+      auto fr = lane.flare->detect(image, lane.model, std::nullopt, nullptr);
+      if (!fr) return core::Error{"warm-up, flare, camera " + lane.spec->id + ": " + fr.error().message};
+    }
+    std::vector<core::Detection> out;
+    auto mr = m.morph->detect(image, sky, no_flare, lane.model, lane.morph_state, out);
+    if (!mr) return core::Error{"warm-up, morphological, camera " + lane.spec->id + ": " + mr.error().message};
+    const detectors::DiffFrame cur{image, no_flare, sky, -1};
+    const detectors::DiffFrame prev{image, no_flare, cv::Mat(), -1};
+    auto dr = m.diff->detect(cur, prev, lane.model, Eigen::Matrix3d::Identity(), lane.diff_state, out);
+    if (!dr) return core::Error{"warm-up, differencing, camera " + lane.spec->id + ": " + dr.error().message};
+  }
   return core::ok_status();
 }
 
@@ -375,6 +408,11 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
 
 const PipelineRunStats& FrameChain::stats() const { return impl_->st; }
 const std::string& FrameChain::terrain_description() const { return impl_->st.terrain; }
+void FrameChain::set_horizon_source(HorizonSource source) {
+  impl_->horizon_source = std::move(source);
+}
+std::shared_ptr<const terrain::Dtm> FrameChain::dtm() const { return impl_->dtm; }
+
 void FrameChain::set_lens_flare_filter(bool on) { impl_->lens_flare_filter = on; }
 void FrameChain::set_differencing(bool on) { impl_->differencing = on; }
 

@@ -17,6 +17,7 @@
 //   - track() in frame order, one set at a time.
 
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +31,7 @@
 #include "core/status.h"
 #include "eval/pipeline_runner.h"
 #include "flare/flare_result.h"
+#include "terrain/horizon.h"
 #include "tracking/track_report.h"
 
 namespace aotrack::eval {
@@ -84,6 +86,23 @@ class FrameChain {
   core::Status detect_morph(FrameSet& set);
   core::Status detect_diff(FrameSet& set);
   core::Result<tracking::TrackerOutput> track(FrameSet& set);
+
+  // Runs the flare stage and both detectors once per camera on a synthetic frame (sensor-like
+  // noise on a sky gradient, all sky, no motion) so that buffer allocation, TBB's worker start-up
+  // and OpenCV's lazy initialisation are paid before the first real frame rather than making
+  // the first frames miss their deadlines. Results are discarded; no temporal state (flare
+  // verification, previous frames, tracker) and no statistics are touched. The real-time
+  // daemon calls it before it reports ready.
+  core::Status warm_up();
+
+  // Where prepare() takes the horizon for the frame's position from. By default a
+  // terrain::HorizonCache recomputed in place when stale (deterministic: the evaluation); the
+  // daemon installs one that recomputes off the frame path (app/horizon_refresher.h). Set it
+  // before the first prepare().
+  using HorizonSource =
+      std::function<std::shared_ptr<const terrain::HorizonProfile>(const core::Geodetic&)>;
+  void set_horizon_source(HorizonSource source);
+  std::shared_ptr<const terrain::Dtm> dtm() const;  // null without one (or an unreadable one)
 
   // Tunables (the daemon's SIGHUP reload), safe to call while steps run; they take effect from
   // the next prepare() / detect_diff(). The tracker's flare-motion filter keeps the setting the
