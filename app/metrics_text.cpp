@@ -27,6 +27,10 @@ std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& 
     << "aotrack_frames_total{outcome=\"dropped_late\"} " << r.dropped_late << '\n'
     << "aotrack_frames_total{outcome=\"failed\"} " << r.failed << '\n'
     << "aotrack_frames_total{outcome=\"degraded\"} " << r.degraded << '\n';
+  header(o, "aotrack_frames_refused_admission_total", "counter",
+         "Of the late frames: refused when leaving the input queue (less time left than the "
+         "recent service time).");
+  o << "aotrack_frames_refused_admission_total " << r.refused_admission << '\n';
   header(o, "aotrack_stage_latency_seconds", "summary", "Time spent inside each stage.");
   for (const core::StageReport& st : r.stages) {
     const auto& l = st.latency;
@@ -118,6 +122,7 @@ nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s
   j["frames"] = {{"submitted", r.submitted},         {"completed", r.completed},
                  {"dropped_input", r.dropped_input}, {"dropped_late", r.dropped_late},
                  {"failed", r.failed},               {"degraded", r.degraded},
+                 {"refused_admission", r.refused_admission},
                  {"in_flight", r.in_flight},         {"input_queue_depth", r.input_depth}};
   auto lat = [](const core::LatencySummary& l) {
     return nlohmann::json{{"p50_ms", l.p50_ns * 1e-6}, {"p90_ms", l.p90_ns * 1e-6},

@@ -6,6 +6,8 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -66,8 +68,22 @@ config::LoadedSequence live_description(const config::DaemonConfig& cfg) {
   return seq;
 }
 
+// Frames are multi-megabyte buffers allocated and freed at the frame rate. By default glibc
+// maps and unmaps each one, so every frame pays thousands of page faults to zero fresh pages
+// (8 MP, one camera in real time: end-to-end p50 71 -> 55 ms, p90 126 -> 69 ms with this).
+// Freed memory stays in the process heap instead; the heap then holds the peak working set.
+void keep_frame_memory_mapped() {
+  ::mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  ::mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  ::mallopt(M_TOP_PAD, 256 << 20);
+  // One heap for every thread: what the warm-up touched is what the pipeline's workers get,
+  // instead of each worker's own arena faulting in its pages on the first frames.
+  ::mallopt(M_ARENA_MAX, 1);
+}
+
 int run(const RunArgs& a) {
   SignalWatcher signals;  // first: every thread created later inherits the blocked mask
+  keep_frame_memory_mapped();
   spdlog::set_default_logger(spdlog::stderr_color_mt("aotrack"));
   auto cfg_r = config::load_daemon_config(a.config);
   if (!cfg_r) return usage_error("run", "--config: " + cfg_r.error().message);

@@ -15,7 +15,9 @@
 // injected Clock before it runs. A late frame is marked at that stage, no later stage runs on it,
 // and it is dropped at one point, the sink, where it is counted (dropped_late) and handed to
 // the sink callback with fate kLate. Before dropping, the runtime degrades: with less than
-// degrade_slack_ns left when a frame reaches the detectors, differencing is skipped.
+// degrade_slack_ns left when a frame reaches the detectors, differencing is skipped. A frame
+// that leaves the input queue with less time left than completed frames recently needed from
+// there to the sink is refused at admission (late at decode, no work done; see admit()).
 // The sink sees every accepted frame exactly once, in order, whatever its fate.
 //
 // Sequential mode runs every stage inside submit() on the calling thread: deterministic.
@@ -167,10 +169,40 @@ class FramePipeline {
       sc(s).late.fetch_add(1, std::memory_order_relaxed);
       return false;
     }
-    fn();
+    // Isolated: a stage waiting inside its own parallel loops (OpenCV's and the detectors' run on
+    // TBB) takes only its own tasks, never a concurrent stage's, which would hold this frame up
+    // by however long the other stage's task runs.
+    oneapi::tbb::this_task_arena::isolate([&] { fn(); });
     sc(s).latency.record(clock_.now() - t0);
     sc(s).ran.fetch_add(1, std::memory_order_relaxed);
     return true;
+  }
+
+  // Admission control: a frame with less time left than completed frames have recently needed
+  // from here to the sink would only be dropped part-way, having taken CPU from the frames
+  // behind it: it is marked late at decode and passes through without work. Under sustained
+  // overload the pipeline then completes some frames rather than none. Not applied while the
+  // service time itself exceeds the deadline (nothing could be admitted, and the estimate would
+  // never recover).
+  void admit(Frame& f) {
+    const UtcNs now = clock_.now();
+    f.ticket.admitted_utc = now;
+    const std::int64_t service = counters_.service_ema_ns.load(std::memory_order_relaxed);
+    if (service > 0 && service < cfg_.deadline_ns && f.ticket.deadline_utc - now < service) {
+      mark_late(f, Stage::kDecode);
+      sc(Stage::kDecode).late.fetch_add(1, std::memory_order_relaxed);
+      counters_.refused_admission.fetch_add(1, std::memory_order_relaxed);
+    }
+  }
+  void record_service(const Frame& f) {
+    if (f.ticket.admitted_utc == 0) return;  // sequential mode
+    const std::int64_t s = clock_.now() - f.ticket.admitted_utc;
+    std::int64_t prev = counters_.service_ema_ns.load(std::memory_order_relaxed);
+    std::int64_t next = 0;
+    do {
+      next = prev == 0 ? s : prev + (s - prev) / 8;
+    } while (!counters_.service_ema_ns.compare_exchange_weak(prev, next,
+                                                              std::memory_order_relaxed));
   }
 
   void mark_late(Frame& f, Stage s) {
@@ -180,6 +212,7 @@ class FramePipeline {
 
   // --- the stage bodies, shared by the graph and the sequential mode ---
   void do_decode(Frame& f) {
+    if (f.ticket.fate != FrameFate::kCompleted) return;  // refused at admission
     bool late = false;
     std::string err;
     bool ok = true;
@@ -234,6 +267,7 @@ class FramePipeline {
       case FrameFate::kCompleted:
         counters_.completed.fetch_add(1, std::memory_order_relaxed);
         counters_.end_to_end.record(clock_.now() - f.ticket.capture_utc);
+        record_service(f);
         break;
       case FrameFate::kLate:
         counters_.dropped_late.fetch_add(1, std::memory_order_relaxed);
@@ -276,6 +310,7 @@ class FramePipeline {
         if (input_.empty()) return;
         continue;
       }
+      admit(*f);
       enqueue_for(Stage::kDecode);
       arena_->execute([&] { decode_->try_put(f); });
     }

@@ -77,6 +77,7 @@ PipelineReport make_report(const PipelineCounters& c, std::int64_t input_depth,
   r.failed = c.failed.load();
   r.completed = c.completed.load();
   r.degraded = c.degraded.load();
+  r.refused_admission = c.refused_admission.load();
   r.finished = c.finished.load();
   r.input_depth = input_depth;
   r.input_depth_max = c.input_depth_max.load();

@@ -49,6 +49,7 @@ struct FrameTicket {
   std::uint64_t source_index = 0;  // index given by the source (frame number)
   UtcNs capture_utc = 0;
   UtcNs deadline_utc = 0;
+  UtcNs admitted_utc = 0;  // when it left the input queue for the stages (threaded mode)
   bool degraded = false;  // differencing skipped to meet the deadline
   FrameFate fate = FrameFate::kCompleted;
   Stage late_at = Stage::kCount;  // stage that found the frame late
@@ -74,6 +75,10 @@ struct PipelineCounters {
   std::atomic<std::uint64_t> failed{0};
   std::atomic<std::uint64_t> completed{0};
   std::atomic<std::uint64_t> degraded{0};
+  // Of dropped_late: refused when leaving the input queue, since less time was left than the
+  // recent service time (admission to sink) of completed frames.
+  std::atomic<std::uint64_t> refused_admission{0};
+  std::atomic<std::int64_t> service_ema_ns{0};  // that service time, moving average (1/8)
   std::atomic<std::uint64_t> finished{0};  // reached the sink (completed + late + failed)
   std::atomic<std::int64_t> input_depth_max{0};
 };
@@ -91,7 +96,7 @@ struct PipelineReport {
   std::array<StageReport, kStageCount> stages;
   LatencySummary end_to_end;
   std::uint64_t submitted = 0, accepted = 0, dropped_input = 0, dropped_late = 0, failed = 0,
-                completed = 0, degraded = 0, finished = 0;
+                completed = 0, degraded = 0, refused_admission = 0, finished = 0;
   std::int64_t input_depth = 0, input_depth_max = 0, in_flight = 0;
 };
 PipelineReport make_report(const PipelineCounters& c, std::int64_t input_depth,

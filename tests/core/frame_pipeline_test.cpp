@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <vector>
@@ -132,6 +133,65 @@ TEST(FramePipeline, LateFrameIsDroppedAtTheSinkAndCounted) {
   // Both detectors noticed it (each checks); the drop is counted once.
   EXPECT_EQ(r.stages[static_cast<int>(Stage::kMorph)].late, 1u);
   EXPECT_EQ(r.stages[static_cast<int>(Stage::kDiff)].late, 1u);
+}
+
+TEST(FramePipeline, RefusesAtAdmissionAFrameWithLessTimeLeftThanTheServiceTime) {
+  ManualClock clock(1000 * kMs);
+  Recorder rec;
+  PipelineConfig cfg;
+  cfg.threads = 2;
+  cfg.deadline_ns = 100 * kMs;
+  cfg.degrade_slack_ns = 0;
+  std::atomic<int> decoded{0};
+  auto stages = make_stages(rec);
+  stages.decode = [&](Frame&, std::string&) {
+    ++decoded;
+    return true;
+  };
+  // Every frame takes 60 ms on the injected clock from admission to the sink.
+  stages.flare = [&](Frame& f) {
+    rec.flare_order.push_back(f.ticket.source_index);
+    clock.advance(60 * kMs);
+  };
+  FramePipeline<Payload> p(cfg, stages, clock);
+  p.submit({}, clock.now(), 0);  // 100 ms left: admitted, completes; service time 60 ms
+  p.drain();
+  p.submit({}, clock.now() - 50 * kMs, 1);  // 50 ms left < 60 ms: refused, no work done
+  p.drain();
+  p.submit({}, clock.now() - 30 * kMs, 2);  // 70 ms left: admitted, completes
+  p.drain();
+  EXPECT_EQ(rec.sink_order, iota_vec(3));
+  EXPECT_EQ(rec.sink_fates,
+            (std::vector<FrameFate>{FrameFate::kCompleted, FrameFate::kLate, FrameFate::kCompleted}));
+  EXPECT_EQ(decoded.load(), 2);
+  EXPECT_EQ(rec.flare_order, (std::vector<std::uint64_t>{0, 2}));
+  const PipelineReport r = p.report();
+  EXPECT_EQ(r.refused_admission, 1u);
+  EXPECT_EQ(r.dropped_late, 1u);
+  EXPECT_EQ(r.stages[static_cast<int>(Stage::kDecode)].late, 1u);
+}
+
+TEST(FramePipeline, AdmissionIsOpenWhileTheServiceTimeExceedsTheDeadline) {
+  ManualClock clock(1000 * kMs);
+  Recorder rec;
+  PipelineConfig cfg;
+  cfg.threads = 2;
+  cfg.deadline_ns = 100 * kMs;
+  cfg.degrade_slack_ns = 0;
+  auto stages = make_stages(rec);
+  // Frame 0 is slow in the tracker (after every deadline check but the tracker's own): it
+  // completes at 120 ms, a service time above the deadline.
+  stages.track = [&](Frame& f) {
+    rec.track_order.push_back(f.ticket.source_index);
+    if (f.ticket.source_index == 0) clock.advance(120 * kMs);
+  };
+  FramePipeline<Payload> p(cfg, stages, clock);
+  p.submit({}, clock.now(), 0);
+  p.drain();
+  p.submit({}, clock.now() - 50 * kMs, 1);  // admitted: the estimate cannot be met by anyone
+  p.drain();
+  EXPECT_EQ(rec.sink_fates, (std::vector<FrameFate>(2, FrameFate::kCompleted)));
+  EXPECT_EQ(p.report().refused_admission, 0u);
 }
 
 TEST(FramePipeline, DegradesBySkippingDifferencingBeforeDropping) {
