@@ -45,6 +45,13 @@ core::Result<core::AttitudeSample> parse_attitude_datagram(std::string_view data
   } else {
     return bad("missing \"utc_ns\" or \"utc\"");
   }
+  // 1980-01-01 to 2200-01-01: any real sample, and latencies against the receive time then fit
+  // in 64 bits (found by fuzz/fuzz_meta.cpp: a year-1722 time overflowed that subtraction).
+  constexpr std::int64_t kMinUtcNs = 315'532'800LL * 1'000'000'000LL;
+  constexpr std::int64_t kMaxUtcNs = 7'258'118'400LL * 1'000'000'000LL;
+  if (s.utc_ns < kMinUtcNs || s.utc_ns > kMaxUtcNs) {
+    return bad("time outside 1980-01-01 .. 2200-01-01 (\"utc_ns\" or \"utc\")");
+  }
   double roll = 0, pitch = 0, yaw = 0;
   if (!number_in(j, "roll_deg", -180, 180, roll)) return bad("\"roll_deg\" missing or outside -180..180");
   if (!number_in(j, "pitch_deg", -90, 90, pitch)) return bad("\"pitch_deg\" missing or outside -90..90");

@@ -35,16 +35,22 @@ TEST(AttitudeDatagram, RejectsBadInputNamingTheField) {
   const Case cases[] = {
       {"not json", "JSON"},
       {"[1,2]", "object"},
-      {R"({"type":"nav","utc_ns":1,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})", "type"},
+      {R"({"type":"nav","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})", "type"},
       {R"({"type":"attitude","roll_deg":0,"pitch_deg":0,"yaw_deg":0})", "utc"},
       {R"({"type":"attitude","utc_ns":1.5,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})", "utc_ns"},
-      {R"({"type":"attitude","utc_ns":1,"roll_deg":200,"pitch_deg":0,"yaw_deg":0})", "roll_deg"},
-      {R"({"type":"attitude","utc_ns":1,"roll_deg":0,"pitch_deg":"x","yaw_deg":0})", "pitch_deg"},
-      {R"({"type":"attitude","utc_ns":1,"roll_deg":0,"pitch_deg":0})", "yaw_deg"},
-      {R"({"type":"attitude","utc_ns":1,"roll_deg":0,"pitch_deg":0,"yaw_deg":0,"rol":1})", "rol"},
-      {R"({"type":"attitude","utc_ns":1,"roll_deg":0,"pitch_deg":0,"yaw_deg":0,"rates_dps":[1]})",
+      {R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":200,"pitch_deg":0,"yaw_deg":0})", "roll_deg"},
+      {R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":"x","yaw_deg":0})", "pitch_deg"},
+      {R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0})", "yaw_deg"},
+      {R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0,"rol":1})", "rol"},
+      {R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0,"rates_dps":[1]})",
        "rates_dps"},
       {R"({"type":"attitude","utc":"yesterday","roll_deg":0,"pitch_deg":0,"yaw_deg":0})", "utc"},
+      // Times no sample can have (and that would overflow the latency against the receive time).
+      {R"({"type":"attitude","utc":"1722-08-25T14:45:00Z","roll_deg":0,"pitch_deg":0,"yaw_deg":0})",
+       "1980-01-01"},
+      {R"({"type":"attitude","utc_ns":-9223372036854775807,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})",
+       "utc_ns"},
+      {R"({"type":"attitude","utc_ns":5,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})", "utc"},
   };
   for (const Case& c : cases) {
     auto r = parse_attitude_datagram(c.json);

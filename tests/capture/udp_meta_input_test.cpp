@@ -117,7 +117,7 @@ TEST(UdpMetaInput, SharedPortAcceptsBothKinds) {
   UdpMetaInput in(cfg, sink_for(c), clock);
   auto started = in.start();
   ASSERT_TRUE(started) << started.error().message;
-  send_udp(port, R"({"type":"attitude","utc_ns":5,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})");
+  send_udp(port, R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})");
   send_udp(port, nmea("GPGGA,000000.00,4657.000,N,00727.000,E,1,12,0.8,500.0,M,,M,,"));
   ASSERT_TRUE(c.wait_for(1, 1, 0));
 }
