@@ -5,8 +5,6 @@
 #include <sys/syscall.h>
 #include <unistd.h>
 
-#include <algorithm>
-
 namespace aotrack::app {
 
 HorizonRefresher::HorizonRefresher(std::shared_ptr<const terrain::Dtm> dtm,
@@ -25,13 +23,6 @@ HorizonRefresher::~HorizonRefresher() {
   if (thread_.joinable()) thread_.join();
 }
 
-bool HorizonRefresher::fresh_for(const terrain::HorizonProfile& p,
-                                 const core::Geodetic& observer) const {
-  const double moved =
-      (core::ecef_from_geodetic(observer) - core::ecef_from_geodetic(p.observer)).norm();
-  return moved <= std::min(reuse_.max_move_m, reuse_.max_error_rad * p.min_distance_m);
-}
-
 std::shared_ptr<const terrain::HorizonProfile> HorizonRefresher::at(
     const core::Geodetic& observer) {
   std::shared_ptr<const terrain::HorizonProfile> cur;
@@ -39,7 +30,7 @@ std::shared_ptr<const terrain::HorizonProfile> HorizonRefresher::at(
     std::lock_guard<std::mutex> l(m_);
     cur = current_;
   }
-  if (cur && !cur->from_ellipsoid && fresh_for(*cur, observer)) return cur;
+  if (cur && !cur->from_ellipsoid && reuse_.covers(*cur, observer)) return cur;
   if (!dtm_ || !cur || cur->from_ellipsoid) {
     // The ellipsoid's horizon, exact for this position and cheap: without a DTM, and until the
     // first DTM profile is in.

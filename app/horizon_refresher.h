@@ -40,7 +40,6 @@ class HorizonRefresher {
   std::uint64_t failures() const { return failures_; }
 
  private:
-  bool fresh_for(const terrain::HorizonProfile& p, const core::Geodetic& observer) const;
   void loop();
 
   std::shared_ptr<const terrain::Dtm> dtm_;

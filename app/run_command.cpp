@@ -146,7 +146,9 @@ int run(const RunArgs& a) {
     return kExitFailure;
   }
   eval::FrameChain& chain = **chain_r;
-  if (chain.terrain_description().find("unreadable") != std::string::npos) {
+  // A DTM was configured but could not be read: the chain runs on the ellipsoid.
+  const bool dtm_unreadable = !seq.description.dtm.empty() && !chain.dtm();
+  if (dtm_unreadable) {
     spdlog::error("{}; running degraded: ellipsoid horizon for the sky mask and ground filter",
                   chain.terrain_description());
   }
@@ -315,7 +317,7 @@ int run(const RunArgs& a) {
     s.valid_tracks = valid_tracks.load();
     s.camera_connected = camera ? camera->stats().connected : true;
     s.meta_fresh = last_meta_valid.load();
-    s.dtm_available = chain.terrain_description().rfind("DTM", 0) == 0;
+    s.dtm_available = chain.dtm() != nullptr;
     if (const int m = last_flare_method.load(); m >= 0) {
       s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));
     }
@@ -336,9 +338,8 @@ int run(const RunArgs& a) {
       s.faults.push_back("meta missing or stale: image-only flare direction, no sky mask");
     }
     if (!s.dtm_available) {
-      const std::string t = chain.terrain_description();
-      s.faults.push_back(t.find("unreadable") != std::string::npos ? t
-                                                                   : "no DTM: ellipsoid horizon");
+      s.faults.push_back(dtm_unreadable ? chain.terrain_description()
+                                        : "no DTM: ellipsoid horizon");
     }
     if (!s.faults.empty() && s.state == "running") s.state = "degraded";
     return s;

@@ -3,7 +3,6 @@
 // UDP inputs) and the prepare stage that reads the pose at each frame's time. Thread-safe.
 
 #include <mutex>
-#include <optional>
 
 #include "core/meta_feed.h"
 
@@ -28,15 +27,6 @@ class SharedMetaFeed {
   void drop_before(core::UtcNs t) {
     std::lock_guard<std::mutex> l(m_);
     feed_.drop_before(t);
-  }
-  // The newest sample times (nullopt before the first).
-  std::optional<core::UtcNs> nav_last() const {
-    std::lock_guard<std::mutex> l(m_);
-    return feed_.nav_last();
-  }
-  std::optional<core::UtcNs> attitude_last() const {
-    std::lock_guard<std::mutex> l(m_);
-    return feed_.attitude_last();
   }
 
  private:

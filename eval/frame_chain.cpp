@@ -159,7 +159,7 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
     lane.spec = &desc.cameras[c];
     lane.model = lane.spec->model();
     if (!live) {
-        const auto ts = seq.timestamps.find(lane.spec->id);
+      const auto ts = seq.timestamps.find(lane.spec->id);
       if (ts == seq.timestamps.end()) {
         return core::Error{seq.dir.string() + ": camera '" + lane.spec->id +
                            "' has no frame table"};

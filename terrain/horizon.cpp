@@ -282,15 +282,16 @@ HorizonCache::HorizonCache(std::shared_ptr<const Dtm> dtm, const HorizonOptions&
   if (dtm_) sampler_.emplace(dtm_);
 }
 
+bool HorizonCache::Reuse::covers(const HorizonProfile& profile,
+                                 const core::Geodetic& observer) const {
+  const double moved =
+      (core::ecef_from_geodetic(observer) - core::ecef_from_geodetic(profile.observer)).norm();
+  return moved <= std::min(max_move_m, max_error_rad * profile.min_distance_m);
+}
+
 core::Result<const HorizonProfile*> HorizonCache::at(const core::Geodetic& observer) {
   recomputed_last_ = false;
-  if (profile_) {
-    const double moved =
-        (core::ecef_from_geodetic(observer) - core::ecef_from_geodetic(profile_->observer)).norm();
-    const double allowed =
-        std::min(reuse_.max_move_m, reuse_.max_error_rad * profile_->min_distance_m);
-    if (moved <= allowed) return &*profile_;
-  }
+  if (profile_ && reuse_.covers(*profile_, observer)) return &*profile_;
   auto p = sampler_ ? compute_horizon(*sampler_, observer, options_)
                     : ellipsoid_horizon(observer, options_);
   if (!p) return p.error();

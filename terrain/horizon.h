@@ -99,6 +99,8 @@ class HorizonCache {
   struct Reuse {
     double max_move_m = 500.0;    // [m]
     double max_error_rad = 2e-3;  // [rad]
+    // Whether `profile` still serves `observer` under this rule.
+    bool covers(const HorizonProfile& profile, const core::Geodetic& observer) const;
   };
   HorizonCache(std::shared_ptr<const Dtm> dtm, const HorizonOptions& options, const Reuse& reuse);
   HorizonCache(std::shared_ptr<const Dtm> dtm, const HorizonOptions& options)
