@@ -194,9 +194,8 @@ class FramePipeline {
       counters_.refused_admission.fetch_add(1, std::memory_order_relaxed);
     }
   }
-  void record_service(const Frame& f) {
-    if (f.ticket.admitted_utc == 0) return;  // sequential mode
-    const std::int64_t s = clock_.now() - f.ticket.admitted_utc;
+  // One completed frame's time from admission to the sink, into the moving average.
+  void record_service(std::int64_t s) {
     std::int64_t prev = counters_.service_ema_ns.load(std::memory_order_relaxed);
     std::int64_t next = 0;
     do {
@@ -264,11 +263,13 @@ class FramePipeline {
     }
     // The one drop point: the frame's fate is final here and counted exactly once.
     switch (f.ticket.fate) {
-      case FrameFate::kCompleted:
+      case FrameFate::kCompleted: {
+        const UtcNs now = clock_.now();
         counters_.completed.fetch_add(1, std::memory_order_relaxed);
-        counters_.end_to_end.record(clock_.now() - f.ticket.capture_utc);
-        record_service(f);
+        counters_.end_to_end.record(now - f.ticket.capture_utc);
+        if (!cfg_.sequential) record_service(now - f.ticket.admitted_utc);
         break;
+      }
       case FrameFate::kLate:
         counters_.dropped_late.fetch_add(1, std::memory_order_relaxed);
         break;

@@ -83,6 +83,12 @@ class LiveCamera : public ::testing::Test {
     return p;
   }
 
+  // `aotrack run` on `cfg` from `source`, `extra` appended to the command line.
+  static test::CommandOutput run_daemon(const fs::path& cfg, const std::string& source,
+                                        const std::string& extra) {
+    return run_command(kBin + " run --config " + cfg.string() + " --source " + source + " " + extra);
+  }
+
   fs::path dir_;
 };
 
@@ -114,9 +120,8 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });
-  const auto r = run_command(kBin + " run --config " + cfg.string() +
-                             " --source aravis:Fake_1 --max-frames 20 --summary-json " +
-                             (dir_ / "summary.json").string());
+  const auto r = run_daemon(cfg, "aravis:Fake_1",
+                            "--max-frames 20 --summary-json " + (dir_ / "summary.json").string());
   stop = true;
   sender.join();
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -163,9 +168,8 @@ TEST_F(LiveCamera, UnreadableDtmDegradesTheServiceInsteadOfStoppingIt) {
   std::ofstream(dir_ / "broken.tif") << "not a GeoTIFF";
   const fs::path cfg = write_config("  fake_interface: true\n",
                                     "dtm: " + (dir_ / "broken.tif").string() + "\n");
-  const auto r = run_command(kBin + " run --config " + cfg.string() +
-                             " --source aravis:Fake_1 --max-frames 3 --summary-json " +
-                             (dir_ / "summary.json").string());
+  const auto r = run_daemon(cfg, "aravis:Fake_1",
+                            "--max-frames 3 --summary-json " + (dir_ / "summary.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.err.find("broken.tif"), std::string::npos) << r.err;
   const auto s = nlohmann::json::parse(slurp(dir_ / "summary.json"));
@@ -179,24 +183,21 @@ TEST_F(LiveCamera, UnreadableDtmDegradesTheServiceInsteadOfStoppingIt) {
 
 TEST_F(LiveCamera, MissingV4l2DeviceIsAnErrorNamingIt) {
   const fs::path cfg = write_config("  frame_rate_hz: 10\n", "");
-  const auto r = run_command(kBin + " run --config " + cfg.string() +
-                             " --source v4l2:/dev/video-aotrack-missing --max-frames 1");
+  const auto r = run_daemon(cfg, "v4l2:/dev/video-aotrack-missing", "--max-frames 1");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("/dev/video-aotrack-missing"), std::string::npos) << r.err;
 }
 
 TEST_F(LiveCamera, WrongPixelFormatForTheCameraKindIsAnErrorNamingTheField) {
   const fs::path cfg = write_config("  fake_interface: true\n  pixel_format: YUYV\n", "");
-  const auto r = run_command(kBin + " run --config " + cfg.string() +
-                             " --source aravis:Fake_1 --max-frames 1");
+  const auto r = run_daemon(cfg, "aravis:Fake_1", "--max-frames 1");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("camera_source.pixel_format"), std::string::npos) << r.err;
 }
 
 TEST_F(LiveCamera, CameraSizeDifferentFromTheModelIsAnError) {
   const fs::path cfg = write_config("  fake_interface: true\n  width: 320\n  height: 240\n", "");
-  const auto r = run_command(kBin + " run --config " + cfg.string() +
-                             " --source aravis:Fake_1 --max-frames 1");
+  const auto r = run_daemon(cfg, "aravis:Fake_1", "--max-frames 1");
   EXPECT_EQ(r.exit_code, 1) << r.err;
   EXPECT_NE(r.err.find("camera_source.width/height"), std::string::npos) << r.err;
 }
