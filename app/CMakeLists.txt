@@ -4,8 +4,10 @@ add_library(aotrack_app_commands
   sun_command.cpp
   demo_command.cpp
   flare_json.cpp
+  frame_meta_options.cpp
   flare_command.cpp
   eval_flare_command.cpp
+  eval_detections_command.cpp
   sim_command.cpp
   import_command.cpp
   info_command.cpp

@@ -1,8 +1,10 @@
 // `aotrack detect`: the flare pre-filter and both detectors on one frame (the differencing
 // detector only with --previous), printed as JSON, optionally drawn into an overlay PNG.
-// Without meta the flare direction comes from the image (flare/) and the sky region from the
-// image-only horizon estimate (detectors/horizon_estimate.h). Without per-frame attitudes the
-// rotation between --previous and --image is taken as identity and refined from the images.
+// With the frame's meta (--utc --lat --lon --alt --roll --pitch --yaw) the flare direction comes
+// from the sun and the sky region from the horizon at the pose: the DTM's with --dtm, else the
+// ellipsoid's. Without meta the flare direction comes from the image (flare/) and the sky region
+// from the image-only horizon estimate (detectors/horizon_estimate.h). The rotation between
+// --previous and --image is unknown (one attitude): identity, refined from the images.
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -12,13 +14,21 @@
 #include <opencv2/imgproc.hpp>
 
 #include "app/command.h"
+#include "app/flare_json.h"
+#include "app/frame_meta_options.h"
 #include "config/camera_yaml.h"
 #include "core/angles.h"
 #include "core/camera.h"
+#include "core/frame_image.h"
+#include "core/rotation.h"
 #include "detectors/differencing_detector.h"
 #include "detectors/horizon_estimate.h"
 #include "detectors/morphological_detector.h"
 #include "flare/flare_detector.h"
+#include "flare/sun_for_frame.h"
+#include "terrain/dtm.h"
+#include "terrain/horizon.h"
+#include "terrain/sky_mask.h"
 
 namespace aotrack::app {
 namespace {
@@ -28,6 +38,8 @@ struct DetectOptions {
   std::string previous;
   std::string camera;
   double hfov_deg = 67.8;
+  FrameMetaOptions meta;
+  std::string dtm;
   bool no_flare = false;
   std::string overlay;
   int overlay_width = 900;
@@ -48,17 +60,53 @@ nlohmann::json detections_json(const std::vector<core::Detection>& dets) {
   return a;
 }
 
-int run_detect(const std::string& name, const DetectOptions& o) {
+// The sky region at the frame's pose: 255 where the horizon (DTM or ellipsoid) leaves sky.
+core::Status sky_from_pose(const FrameMeta& meta, const std::string& dtm_path,
+                           const core::CameraModel& camera, cv::Mat& sky, nlohmann::json& out) {
+  core::Result<terrain::HorizonProfile> profile = core::Error{""};
+  if (!dtm_path.empty()) {
+    auto dtm = terrain::Dtm::open(dtm_path);
+    if (!dtm) return core::Error{"--dtm: " + dtm.error().message};
+    terrain::DtmSampler sampler = (*dtm)->sampler();
+    profile = terrain::compute_horizon(sampler, meta.position, terrain::HorizonOptions{});
+  } else {
+    profile = terrain::ellipsoid_horizon(meta.position, terrain::HorizonOptions{});
+  }
+  if (!profile) return core::Error{"horizon: " + profile.error().message};
+  auto masker = terrain::SkyMasker::create(camera, terrain::SkyMaskOptions{});
+  if (!masker) return core::Error{"sky mask: " + masker.error().message};
+  cv::Mat raw;
+  const terrain::SkyMaskStats st = masker->compute(*profile, meta.R_BN, raw);
+  cv::compare(raw, terrain::kMaskSky, sky, cv::CMP_EQ);
+  out = {{"method", dtm_path.empty() ? "ellipsoid" : "dtm"},
+         {"sky_fraction", st.sky_fraction},
+         {"margin_fraction", st.margin_fraction},
+         {"terrain_fraction", st.terrain_fraction}};
+  return core::ok_status();
+}
+
+int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
-  const cv::Mat image = cv::imread(o.image, cv::IMREAD_GRAYSCALE);
-  if (image.empty()) return usage_error(name, "--image: cannot read " + o.image);
+  auto frame = core::read_frame_image(o.image, core::FrameDepth::k8);
+  if (!frame) return usage_error(name, "--image: " + frame.error().message);
+  const cv::Mat image = std::move(*frame);
   cv::Mat previous;
   if (!o.previous.empty()) {
-    previous = cv::imread(o.previous, cv::IMREAD_GRAYSCALE);
-    if (previous.empty()) return usage_error(name, "--previous: cannot read " + o.previous);
+    auto prev = core::read_frame_image(o.previous, core::FrameDepth::k8);
+    if (!prev) return usage_error(name, "--previous: " + prev.error().message);
+    previous = std::move(*prev);
     if (previous.size() != image.size()) {
-      return usage_error(name, "--previous: size differs from --image");
+      return usage_error(name, "--previous: " + o.previous + " is " +
+                                   std::to_string(previous.cols) + "x" +
+                                   std::to_string(previous.rows) + " but --image is " +
+                                   std::to_string(image.cols) + "x" + std::to_string(image.rows));
     }
+  }
+  auto meta = parse_frame_meta(cmd, o.meta);
+  if (!meta) return usage_error(name, meta.error().message);
+  if (!o.dtm.empty() && !*meta) {
+    return usage_error(name, "--dtm needs the frame's meta (--utc --lat --lon --alt --roll "
+                             "--pitch --yaw): the horizon depends on the pose");
   }
   core::CameraModel camera;
   if (!o.camera.empty()) {
@@ -67,16 +115,16 @@ int run_detect(const std::string& name, const DetectOptions& o) {
     if (spec->intrinsics.width != image.cols || spec->intrinsics.height != image.rows) {
       return usage_error(name, "--camera: its size differs from the image's");
     }
-    camera = core::CameraModel(spec->intrinsics, core::R_CB_from_mount(spec->mount));
+    camera = spec->model();
   } else {
     camera = core::CameraModel(
         core::Intrinsics::from_hfov(image.cols, image.rows, core::deg2rad(o.hfov_deg)),
-        Eigen::Matrix3d::Identity());
+        core::R_CB_from_mount(core::EulerZYX{}));  // looking along the body x axis
   }
   nlohmann::json out;
   nlohmann::json notes = nlohmann::json::array();
 
-  // Flare pre-filter (image-only direction: no meta on this command).
+  // Flare pre-filter: the direction from the sun with meta, else from the image.
   cv::Mat flare_mask;
   if (o.no_flare) {
     out["flare"] = nullptr;
@@ -86,28 +134,38 @@ int run_detect(const std::string& name, const DetectOptions& o) {
     cfg.declare_unverified = true;  // one frame: nothing to verify over time
     auto fd = flare::FlareDetector::create(cfg);
     if (!fd) return usage_error(name, fd.error().message);
-    auto fr = fd->detect(image, camera, std::nullopt, nullptr);
+    std::optional<flare::SunInCamera> sun;
+    if (*meta) {
+      const FrameMeta& m = **meta;
+      sun = flare::sun_for_frame(m.utc, flare::SunObserver{m.lat_deg, m.lon_deg, m.alt_m}, m.R_BN,
+                                 camera);
+    }
+    auto fr = fd->detect(image, camera, sun, nullptr);
     if (!fr) {
       std::cerr << "aotrack " << name << ": flare: " << fr.error().message << '\n';
       return kExitFailure;
     }
     fr->mask.render(flare_mask);
-    nlohmann::json flares = nlohmann::json::array();
-    for (const auto& f : fr->flares) {
-      flares.push_back({{"x", f.centre_px.x()}, {"y", f.centre_px.y()}, {"radius_px", f.radius_px}});
-    }
-    out["flare"] = {{"alpha_deg", core::rad2deg(fr->alpha_rad)},
-                    {"method", std::string(flare::method_name(fr->method))},
-                    {"flares", flares}};
+    out["flare"] = flare_result_json(*fr);
   }
 
-  // Sky region from the image.
+  // Sky region: from the horizon at the pose with meta, else from the image.
   cv::Mat sky;
-  const detectors::HorizonEstimate horizon = detectors::estimate_sky_mask(image, sky);
-  out["horizon"] = {{"method", horizon.method},
-                    {"row_at_centre_px", horizon.row_at_centre},
-                    {"slope", horizon.slope}};
-  notes.push_back("sky region from the image-only horizon estimate (no meta, no DTM)");
+  if (*meta) {
+    nlohmann::json horizon;
+    if (auto st = sky_from_pose(**meta, o.dtm, camera, sky, horizon); !st) {
+      std::cerr << "aotrack " << name << ": " << st.error().message << '\n';
+      return kExitFailure;
+    }
+    out["horizon"] = horizon;
+  } else {
+    const detectors::HorizonEstimate horizon = detectors::estimate_sky_mask(image, sky);
+    out["horizon"] = {{"method", "image"},
+                      {"estimate", horizon.method},
+                      {"row_at_centre_px", horizon.row_at_centre},
+                      {"slope", horizon.slope}};
+    notes.push_back("sky region from the image-only horizon estimate (no meta)");
+  }
 
   std::vector<core::Detection> all;
   const detectors::MorphologicalDetector morph{detectors::MorphologicalParams{}};
@@ -183,7 +241,8 @@ int run_detect(const std::string& name, const DetectOptions& o) {
 
 CommandAction add_detect_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
-      "detect", "Flare pre-filter and both detectors on one frame, as JSON (no meta: image-only)");
+      "detect",
+      "Flare pre-filter and both detectors on one frame, as JSON (without meta: image-only)");
   auto o = std::make_shared<DetectOptions>();
   cmd->add_option("--image", o->image, "8-bit frame (PNG, ...), converted to grey")->required();
   cmd->add_option("--previous", o->previous,
@@ -194,6 +253,11 @@ CommandAction add_detect_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 179.0))
       ->capture_default_str()
       ->excludes(cam);
+  add_frame_meta_options(cmd, o->meta);
+  cmd->add_option("--dtm", o->dtm,
+                  "DTM raster or directory (any GDAL format) for the sky region; needs the meta "
+                  "options. With meta but without --dtm the ellipsoid's horizon is used")
+      ->check(CLI::ExistingPath);
   cmd->add_flag("--no-flare-filter", o->no_flare, "Skip the flare pre-filter");
   cmd->add_option("--overlay", o->overlay,
                   "Write a downscaled PNG: detections (red morphological, green differencing), "
@@ -201,7 +265,7 @@ CommandAction add_detect_command(CLI::App& app) {
   cmd->add_option("--overlay-width", o->overlay_width, "Overlay width [px]")
       ->check(CLI::Range(100, 8000))
       ->capture_default_str();
-  return [cmd, o]() { return run_detect(cmd->get_name(), *o); };
+  return [cmd, o]() { return run_detect(cmd->get_name(), *o, *cmd); };
 }
 
 }  // namespace aotrack::app

@@ -1,5 +1,6 @@
-// `aotrack eval`: score tracks against a sequence's truth (`eval tracks`), and the paper's
-// Table I over the scenario library (`eval suite`).
+// `aotrack eval`: score tracks against a sequence's truth (`eval tracks`), the paper's Table I
+// over the scenario library (`eval suite`), the flare stage (`eval flare`) and the detectors
+// (`eval detections`).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -7,6 +8,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/eval_detections_command.h"
 #include "app/eval_flare_command.h"
 #include "eval/eval_report.h"
 #include "eval/sequence_truth.h"
@@ -63,7 +65,7 @@ int run_tracks(const TracksArgs& a) {
 }  // namespace
 
 CommandAction add_eval_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("eval", "Score tracks against truth; the paper's Table I suite");
+  auto* cmd = app.add_subcommand("eval", "Score tracks, detections or the flare stage against truth; the paper's Table I suite");
   cmd->require_subcommand(1);
 
   auto* tr = cmd->add_subcommand(
@@ -110,8 +112,10 @@ CommandAction add_eval_command(CLI::App& app) {
   su->add_flag("--quiet", s->quiet, "No progress on stderr");
 
   auto flare_action = add_eval_flare_subcommand(*cmd);
-  return [cmd, tr, su, a, s, scenarios, out, flare_action]() {
+  auto detections_action = add_eval_detections_subcommand(*cmd);
+  return [cmd, tr, su, a, s, scenarios, out, flare_action, detections_action]() {
     if (auto code = flare_action()) return *code;
+    if (auto code = detections_action()) return *code;
     if (tr->parsed()) return run_tracks(*a);
     if (su->parsed()) {
       s->scenarios_dir = *scenarios;
@@ -124,7 +128,7 @@ CommandAction add_eval_command(CLI::App& app) {
       std::cout << r->markdown;
       return kExitOk;
     }
-    return usage_error(cmd->get_name(), "a subcommand is required: tracks or suite");
+    return usage_error(cmd->get_name(), "a subcommand is required: tracks, suite, flare or detections");
   };
 }
 

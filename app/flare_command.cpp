@@ -2,7 +2,6 @@
 // attitude the direction comes from the sun; without them from the image (the sun blob when the
 // sun is in the frame, else the sweep). A single image cannot be verified over time, so every
 // candidate on the final line is reported (FlareConfig::declare_unverified).
-#include <array>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -11,11 +10,11 @@
 
 #include "app/command.h"
 #include "app/flare_json.h"
+#include "app/frame_meta_options.h"
 #include "config/camera_yaml.h"
 #include "core/angles.h"
 #include "core/frame_image.h"
 #include "core/rotation.h"
-#include "core/time.h"
 #include "flare/flare_detector.h"
 #include "flare/sun_for_frame.h"
 
@@ -27,8 +26,7 @@ struct FlareOptions {
   std::string image;
   std::string camera;
   double hfov_deg = 60.0;
-  std::string utc;
-  std::optional<double> lat_deg, lon_deg, alt_m, roll_deg, pitch_deg, yaw_deg;
+  FrameMetaOptions meta;
   double mount_roll_deg = 0.0, mount_pitch_deg = 0.0, mount_yaw_deg = 0.0;
   std::string mask_out;
   std::string overlay_out;
@@ -59,22 +57,13 @@ int run_flare(const std::string& name, const FlareOptions& o, const CLI::App& cm
                                       o.mount_roll_deg, o.mount_pitch_deg, o.mount_yaw_deg)));
   }
 
-  // Meta: all of --utc --lat --lon --alt --roll --pitch --yaw, or none.
-  const std::array<const char*, 7> meta_names = {"--utc",  "--lat",   "--lon", "--alt",
-                                                 "--roll", "--pitch", "--yaw"};
-  int given = 0;
-  for (const char* n : meta_names) given += cmd.count(n) > 0 ? 1 : 0;
-  if (given != 0 && given != 7) {
-    return usage_error(name, "--utc --lat --lon --alt --roll --pitch --yaw: give all or none");
-  }
+  auto meta = parse_frame_meta(cmd, o.meta);
+  if (!meta) return usage_error(name, meta.error().message);
   std::optional<flare::SunInCamera> sun;
-  if (given == 7) {
-    auto t = core::parse_utc(o.utc);
-    if (!t) return usage_error(name, "--utc: " + t.error().message);
-    const flare::SunObserver obs{*o.lat_deg, *o.lon_deg, *o.alt_m};
-    const Eigen::Matrix3d R_BN =
-        core::R_BN_from_euler(core::EulerZYX::from_deg(*o.roll_deg, *o.pitch_deg, *o.yaw_deg));
-    sun = flare::sun_for_frame(*t, obs, R_BN, camera);
+  if (*meta) {
+    const FrameMeta& m = **meta;
+    sun = flare::sun_for_frame(m.utc, flare::SunObserver{m.lat_deg, m.lon_deg, m.alt_m}, m.R_BN,
+                               camera);
   }
 
   flare::FlareConfig cfg;
@@ -130,16 +119,7 @@ CommandAction add_flare_command(CLI::App& app) {
       ->check(CLI::Range(1.0, 170.0))
       ->capture_default_str()
       ->excludes(cam);
-  cmd->add_option("--utc", o->utc, "Frame time, ISO-8601 with zone (with the other meta options)");
-  cmd->add_option("--lat", o->lat_deg, "Latitude [deg], WGS84")->check(CLI::Range(-90.0, 90.0));
-  cmd->add_option("--lon", o->lon_deg, "Longitude [deg], east positive")
-      ->check(CLI::Range(-180.0, 180.0));
-  cmd->add_option("--alt", o->alt_m, "Altitude above the ellipsoid [m]")
-      ->check(CLI::Range(-1000.0, 100000.0));
-  cmd->add_option("--roll", o->roll_deg, "Ownship roll [deg]")->check(CLI::Range(-180.0, 180.0));
-  cmd->add_option("--pitch", o->pitch_deg, "Ownship pitch [deg]")->check(CLI::Range(-90.0, 90.0));
-  cmd->add_option("--yaw", o->yaw_deg, "Ownship true heading [deg]")
-      ->check(CLI::Range(-360.0, 360.0));
+  add_frame_meta_options(cmd, o->meta);
   for (auto [flag, ref, what] : {std::tuple{"--mount-roll", &o->mount_roll_deg, "roll"},
                                  std::tuple{"--mount-pitch", &o->mount_pitch_deg, "pitch"},
                                  std::tuple{"--mount-yaw", &o->mount_yaw_deg, "yaw"}}) {

@@ -56,6 +56,7 @@ core::Result<SequenceTruth> SequenceTruth::from(TruthInput input) {
   for (const auto& v : t.in_.visibility) {
     bool& seen = t.in_view_[{v.frame_index, v.intruder_id}];
     seen = seen || (v.in_view && !v.occluded.value_or(false));
+    t.visibility_[{v.frame_index, v.camera}].push_back(&v);
   }
   for (const auto& g : t.in_.flare_ghosts) t.ghosts_[{g.frame_index, g.camera}].push_back(&g);
   std::vector<double> gaps;
@@ -165,6 +166,12 @@ std::vector<const core::FlareGhostTruthRow*> SequenceTruth::ghosts(
     std::int64_t frame_index, const std::string& camera) const {
   const auto it = ghosts_.find({frame_index, camera});
   return it == ghosts_.end() ? std::vector<const core::FlareGhostTruthRow*>{} : it->second;
+}
+
+std::vector<const core::VisibilityTruthRow*> SequenceTruth::visibility(
+    std::int64_t frame_index, const std::string& camera) const {
+  const auto it = visibility_.find({frame_index, camera});
+  return it == visibility_.end() ? std::vector<const core::VisibilityTruthRow*>{} : it->second;
 }
 
 double SequenceTruth::ifov_rad(const std::string& camera) const {

@@ -81,6 +81,9 @@ class SequenceTruth {
   bool has_visibility() const { return !in_.visibility.empty(); }
   // In front of some camera, inside its image and not occluded, in this frame.
   bool in_view(std::int64_t frame_index, const std::string& id) const;
+  // The intruders' truth rows of one camera in a frame (empty when none or no visibility truth).
+  std::vector<const core::VisibilityTruthRow*> visibility(std::int64_t frame_index,
+                                                          const std::string& camera) const;
   // The cameras' ghosts in a frame (empty when none or no flare truth).
   std::vector<const core::FlareGhostTruthRow*> ghosts(std::int64_t frame_index,
                                                       const std::string& camera) const;
@@ -96,6 +99,8 @@ class SequenceTruth {
   std::map<std::pair<std::int64_t, std::string>, bool> in_view_;             // (frame, id)
   std::map<std::pair<std::int64_t, std::string>, std::vector<const core::FlareGhostTruthRow*>>
       ghosts_;  // (frame, camera)
+  std::map<std::pair<std::int64_t, std::string>, std::vector<const core::VisibilityTruthRow*>>
+      visibility_;  // (frame, camera)
   double frame_period_s_ = 0.1;
 };
 
