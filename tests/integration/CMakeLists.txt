@@ -4,3 +4,6 @@ add_dependencies(integration_replay_pipeline_test aotrack)
 aotrack_add_test(integration_live_camera_test SOURCES live_camera_test.cpp
                  LIBS nlohmann_json::nlohmann_json)
 add_dependencies(integration_live_camera_test aotrack)
+aotrack_add_test(integration_detection_rate_test SOURCES detection_rate_test.cpp
+                 LIBS nlohmann_json::nlohmann_json)
+add_dependencies(integration_detection_rate_test aotrack)
