@@ -50,28 +50,59 @@ int smooth_size_at_most(int n) {
 
 }  // namespace
 
+namespace {
+
+// dst[x] = 255 when any of acc[x F .. x F + F - 1] (clipped to n) is non-zero, else 0. With F a
+// compile-time constant the inner loop unrolls and vectorises.
+template <int F>
+void pool_row(const std::uint8_t* acc, int n, std::uint8_t* dst, int width) {
+  const int full = std::min(width, n / F);
+  for (int x = 0; x < full; ++x) {
+    std::uint8_t any = 0;
+    for (int k = 0; k < F; ++k) any |= acc[x * F + k];
+    dst[x] = any != 0 ? 255 : 0;
+  }
+  for (int x = full; x < width; ++x) {
+    std::uint8_t any = 0;
+    for (int sx = x * F; sx < std::min(n, x * F + F); ++sx) any |= acc[sx];
+    dst[x] = any != 0 ? 255 : 0;
+  }
+}
+
+void pool_row_any(const std::uint8_t* acc, int n, int f, std::uint8_t* dst, int width) {
+  switch (f) {
+    case 1: pool_row<1>(acc, n, dst, width); return;
+    case 2: pool_row<2>(acc, n, dst, width); return;
+    case 4: pool_row<4>(acc, n, dst, width); return;
+    case 8: pool_row<8>(acc, n, dst, width); return;
+    case 16: pool_row<16>(acc, n, dst, width); return;
+    default: break;
+  }
+  for (int x = 0; x < width; ++x) {
+    std::uint8_t any = 0;
+    for (int sx = x * f; sx < std::min(n, x * f + f); ++sx) any |= acc[sx];
+    dst[x] = any != 0 ? 255 : 0;
+  }
+}
+
+}  // namespace
+
 void pool_any(const cv::Mat& mask, int level, cv::Size size, cv::Mat& out,
               std::vector<std::uint8_t>& row) {
   out.create(size, CV_8UC1);
   const int f = 1 << level;
   row.resize(static_cast<std::size_t>(mask.cols));
+  const int cols = mask.cols;
   for (int y = 0; y < size.height; ++y) {
     std::fill(row.begin(), row.end(), std::uint8_t{0});
-    std::uint8_t* acc = row.data();
+    std::uint8_t* __restrict acc = row.data();
     for (int k = 0; k < f; ++k) {
       const int sy = y * f + k;
       if (sy >= mask.rows) break;
-      const std::uint8_t* src = mask.ptr<std::uint8_t>(sy);
-      for (int x = 0; x < mask.cols; ++x) acc[x] |= src[x];
+      const std::uint8_t* __restrict src = mask.ptr<std::uint8_t>(sy);
+      for (int x = 0; x < cols; ++x) acc[x] |= src[x];  // vectorised (no aliasing)
     }
-    std::uint8_t* dst = out.ptr<std::uint8_t>(y);
-    for (int x = 0; x < size.width; ++x) {
-      std::uint8_t any = 0;
-      const int x0 = x * f;
-      const int x1 = std::min(mask.cols, x0 + f);
-      for (int sx = x0; sx < x1; ++sx) any |= acc[sx];
-      dst[x] = any != 0 ? 255 : 0;
-    }
+    pool_row_any(acc, cols, f, out.ptr<std::uint8_t>(y), size.width);
   }
 }
 

@@ -3,6 +3,7 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace aotrack::detectors {
@@ -71,6 +72,9 @@ void TileNoiseMap::estimate(const cv::Mat& stat, const cv::Mat& valid, const cv:
     auto& h1 = hist_[static_cast<std::size_t>(2 * t + 1)];
     h0.fill(0);
     h1.fill(0);
+    // Without a class mask: two histograms for alternate samples (a response is mostly a few
+    // small values, and one histogram would serialise on the same counters), branch-free.
+    std::array<std::uint32_t, 256> h0b{};
     const cv::Rect r = tile_rect(t);
     for (int y = r.y + step / 2; y < r.y + r.height; y += step) {
       const std::uint8_t* s = stat.ptr<std::uint8_t>(y);
@@ -78,8 +82,21 @@ void TileNoiseMap::estimate(const cv::Mat& stat, const cv::Mat& valid, const cv:
       const std::uint8_t* c = has_class ? class_mask.ptr<std::uint8_t>(y) : nullptr;
       const int x0 = r.x + step / 2;
       const int x1 = r.x + r.width;
-      if (m == nullptr && c == nullptr) {
-        for (int x = x0; x < x1; x += step) ++h0[s[x]];
+      if (c == nullptr) {
+        int x = x0;
+        if (m == nullptr) {
+          for (; x + step < x1; x += 2 * step) {
+            ++h0[s[x]];
+            ++h0b[s[x + step]];
+          }
+          if (x < x1) ++h0[s[x]];
+        } else {
+          for (; x + step < x1; x += 2 * step) {
+            h0[s[x]] += static_cast<std::uint32_t>(m[x] != 0);
+            h0b[s[x + step]] += static_cast<std::uint32_t>(m[x + step] != 0);
+          }
+          if (x < x1) h0[s[x]] += static_cast<std::uint32_t>(m[x] != 0);
+        }
       } else {
         for (int x = x0; x < x1; x += step) {
           if (m != nullptr && m[x] == 0) continue;
@@ -91,6 +108,7 @@ void TileNoiseMap::estimate(const cv::Mat& stat, const cv::Mat& valid, const cv:
         }
       }
     }
+    for (std::size_t v = 0; v < 256; ++v) h0[v] += h0b[v];
     const int possible = sampled(r.height, step) * sampled(r.width, step);
     for (int cls = 0; cls < 2; ++cls) {
       const auto& h = cls == 0 ? h0 : h1;

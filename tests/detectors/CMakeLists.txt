@@ -5,3 +5,4 @@ aotrack_add_test(detectors_morphological_detector_test SOURCES morphological_det
 aotrack_add_test(detectors_block_warp_test SOURCES block_warp_test.cpp LIBS aotrack_detectors)
 aotrack_add_test(detectors_differencing_detector_test SOURCES differencing_detector_test.cpp
                  LIBS aotrack_detectors)
+aotrack_add_test(detectors_pool_any_test SOURCES pool_any_test.cpp LIBS aotrack_detectors)
