@@ -26,7 +26,8 @@ struct Frames {
   core::CameraModel camera;
   cv::Mat previous;
   cv::Mat current;
-  cv::Mat sky;  // of the current frame
+  cv::Mat sky;           // of the current frame
+  cv::Mat sky_previous;  // of the previous frame
   Eigen::Matrix3d R_imu;
 };
 
@@ -57,6 +58,7 @@ const Frames& frames() {
     out.previous = test::finish_frame(a, 2.0, 1);
     out.current = test::finish_frame(b, 2.0, 2);
     out.sky = sb;
+    out.sky_previous = sa;
     out.R_imu = test::small_rotation(0.0012, 0.0015, 0.0004) * R;
     return out;
   }();
@@ -112,8 +114,13 @@ BENCHMARK(BM_Differencing)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 
+// Both detectors per frame. stream:0 builds the registration pyramids of both frames every call
+// (no frame ids); stream:1 is a camera stream: the two frames alternate as current and previous
+// (the rotation inverted), with frame ids, so the previous frame's pyramid comes from the cache
+// as in the pipeline.
 void BM_BothDetectors(benchmark::State& state) {
   const Frames& f = frames();
+  const bool stream = state.range(1) != 0;
   const detectors::MorphologicalDetector morph{detectors::MorphologicalParams{}};
   const detectors::DifferencingDetector diff{detectors::DifferencingParams{}};
   detectors::MorphologicalState ms;
@@ -121,22 +128,28 @@ void BM_BothDetectors(benchmark::State& state) {
   std::vector<core::Detection> a;
   std::vector<core::Detection> b;
   oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
+  std::int64_t id = 0;
   for (auto _ : state) {
+    const bool swap = stream && id % 2 == 1;
+    const cv::Mat& cur_image = swap ? f.previous : f.current;
+    const cv::Mat& prev_image = swap ? f.current : f.previous;
+    const cv::Mat& cur_sky = swap ? f.sky_previous : f.sky;
+    const Eigen::Matrix3d R = swap ? Eigen::Matrix3d(f.R_imu.transpose()) : f.R_imu;
     arena.execute([&] {
-      auto r1 = morph.detect(f.current, f.sky, cv::Mat(), f.camera, ms, a);
-      const detectors::DiffFrame prev{f.previous, cv::Mat(), cv::Mat(), -1};
-      const detectors::DiffFrame cur{f.current, cv::Mat(), f.sky, -1};
-      auto r2 = diff.detect(cur, prev, f.camera, f.R_imu, ds, b);
+      auto r1 = morph.detect(cur_image, cur_sky, cv::Mat(), f.camera, ms, a);
+      const detectors::DiffFrame prev{prev_image, cv::Mat(), cv::Mat(), stream ? id : -1};
+      const detectors::DiffFrame cur{cur_image, cv::Mat(), cur_sky, stream ? id + 1 : -1};
+      auto r2 = diff.detect(cur, prev, f.camera, R, ds, b);
       benchmark::DoNotOptimize(r1);
       benchmark::DoNotOptimize(r2);
     });
+    ++id;
   }
   state.counters["detections"] = static_cast<double>(a.size() + b.size());
 }
 BENCHMARK(BM_BothDetectors)
-    ->Arg(1)
-    ->Arg(2)
-    ->ArgName("threads")
+    ->ArgsProduct({{1, 2}, {0, 1}})
+    ->ArgNames({"threads", "stream"})
     ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

@@ -65,13 +65,18 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
     st.valid.create(image.size(), CV_8UC1);
     st.valid.setTo(255);
   } else {
-    cv::compare(sky_mask, 0, st.scratch, cv::CMP_NE);
-    st.scratch.copyTo(st.valid);
+    cv::compare(sky_mask, 0, st.valid, cv::CMP_NE);
     if (!margin_kernel_.empty()) {
       // Only rows near a sky / non-sky boundary change under the erosion (whole-sky rows stay
-      // sky: the frame's edge does not erode); erode that band, reading around it.
-      const cv::Rect band = mixed_rows(st.scratch, params_.sky_margin_px);
+      // sky: the frame's edge does not erode); erode that band from a copy of it and of the
+      // rows the element reaches around it.
+      const cv::Rect band = mixed_rows(st.valid, params_.sky_margin_px);
       if (!band.empty()) {
+        const int h = margin_kernel_.rows / 2;
+        const cv::Rect read = cv::Rect(0, band.y - h, image.cols, band.height + 2 * h) &
+                              cv::Rect(0, 0, image.cols, image.rows);
+        st.scratch.create(image.size(), CV_8UC1);
+        st.valid(read).copyTo(st.scratch(read));
         st.morph.apply(st.scratch, st.valid, cv::MORPH_ERODE, margin_kernel_,
                        strip_count(params_.strips, band.height), band);
       }
