@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace aotrack::sim {
 namespace {
@@ -62,7 +63,109 @@ RenderTerrain RenderTerrain::from_heights(const core::Geodetic& anchor, double s
     }
   }
   t.max_slope_ = smax;
+  t.build_max_levels();
   return t;
+}
+
+void RenderTerrain::build_max_levels() {
+  // Cells of the block (bi, bj) use the nodes bi * cells .. (bi + 1) * cells (inclusive).
+  const int cells_total = size_ - 1;
+  for (const int cells : {64, 8}) {
+    if (cells_total < 2 * cells) continue;
+    MaxLevel lv;
+    lv.cells = cells;
+    lv.nb = (cells_total + cells - 1) / cells;
+    lv.max.assign(static_cast<std::size_t>(lv.nb) * lv.nb, -1e9f);
+    for (int bj = 0; bj < lv.nb; ++bj) {
+      for (int bi = 0; bi < lv.nb; ++bi) {
+        float m = -1e9f;
+        for (int j = bj * cells; j <= std::min(size_ - 1, (bj + 1) * cells); ++j) {
+          for (int i = bi * cells; i <= std::min(size_ - 1, (bi + 1) * cells); ++i) {
+            m = std::max(m, nodes_[static_cast<std::size_t>(j) * size_ + i]);
+          }
+        }
+        lv.max[static_cast<std::size_t>(bj) * lv.nb + bi] = m;
+      }
+    }
+    // Slopes as for max_slope_ (between neighbouring nodes), per block, then over neighbours.
+    std::vector<float> own(lv.max.size(), 0.05f);
+    for (int j = 0; j + 1 < size_; ++j) {
+      for (int i = 0; i + 1 < size_; ++i) {
+        const double h0 = node(i, j);
+        const auto s = static_cast<float>(std::max(std::abs(node(i + 1, j) - h0),
+                                                   std::abs(node(i, j + 1) - h0)) *
+                                          inv_spacing_);
+        const std::size_t b =
+            static_cast<std::size_t>(std::min(j / cells, lv.nb - 1)) * lv.nb +
+            std::min(i / cells, lv.nb - 1);
+        own[b] = std::max(own[b], s);
+      }
+    }
+    lv.slope.assign(own.size(), 0.05f);
+    for (int bj = 0; bj < lv.nb; ++bj) {
+      for (int bi = 0; bi < lv.nb; ++bi) {
+        float m = 0.05f;
+        for (int nj = std::max(0, bj - 1); nj <= std::min(lv.nb - 1, bj + 1); ++nj) {
+          for (int ni = std::max(0, bi - 1); ni <= std::min(lv.nb - 1, bi + 1); ++ni) {
+            m = std::max(m, own[static_cast<std::size_t>(nj) * lv.nb + ni]);
+          }
+        }
+        lv.slope[static_cast<std::size_t>(bj) * lv.nb + bi] = m;
+      }
+    }
+    max_levels_.push_back(std::move(lv));
+  }
+}
+
+double RenderTerrain::local_lipschitz_step(const Eigen::Vector2d& xy, double clearance,
+                                           double climb) const {
+  if (max_levels_.empty()) return 0.0;
+  const MaxLevel& lv = max_levels_.back();  // the finest
+  const double gx = xy.x() * inv_spacing_ + half_;
+  const double gy = xy.y() * inv_spacing_ + half_;
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < size_ - 1 && gy < size_ - 1)) return 0.0;
+  const int bi = static_cast<int>(gx) / lv.cells;
+  const int bj = static_cast<int>(gy) / lv.cells;
+  const double slope = lv.slope[static_cast<std::size_t>(bj) * lv.nb + bi];
+  // One block length in the map keeps the ray among the neighbours; a unit step in t moves
+  // the map point by at most |d| R / (R - z) < 1.001 at the altitudes rendered.
+  const double cap = 0.99 * lv.cells * spacing_;
+  return std::min(cap, clearance / (slope + std::max(0.0, -climb)));
+}
+
+double RenderTerrain::block_step(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t,
+                                 const Eigen::Vector2d& xy, double hs, double climb) const {
+  const double gx = xy.x() * inv_spacing_ + half_;
+  const double gy = xy.y() * inv_spacing_ + half_;
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < size_ - 1 && gy < size_ - 1)) return 0.0;
+  const Eigen::Vector3d p = o + t * d;
+  const double den = radius_ - p.z();
+  for (const MaxLevel& lv : max_levels_) {
+    const int bi = static_cast<int>(gx) / lv.cells;
+    const int bj = static_cast<int>(gy) / lv.cells;
+    const double above = hs - lv.max[static_cast<std::size_t>(bj) * lv.nb + bi];
+    if (!(above > 0.0)) continue;  // try the finer level
+    // Map coordinate m(t) = (o + t d).xy R / (R - o.z - t d.z): moving toward the block edge
+    // in the direction of dm/dt, reached where m(t) = edge.
+    double s = std::numeric_limits<double>::infinity();
+    const double edges[2][2] = {{(bi * lv.cells - half_) * spacing_,
+                                 ((bi + 1) * lv.cells - half_) * spacing_},
+                                {(bj * lv.cells - half_) * spacing_,
+                                 ((bj + 1) * lv.cells - half_) * spacing_}};
+    for (int a = 0; a < 2; ++a) {
+      const double rate = d[a] * den + p[a] * d.z();  // sign of dm_a/dt
+      if (rate == 0.0) continue;
+      const double edge = edges[a][rate > 0 ? 1 : 0];
+      // (o_a + t' d_a) R = edge (R - o_z - t' d_z)  =>  t'
+      const double q = d[a] * radius_ + edge * d.z();
+      if (q == 0.0) continue;
+      const double t_edge = (edge * (radius_ - o.z()) - o[a] * radius_) / q;
+      if (t_edge > t) s = std::min(s, t_edge - t);
+    }
+    if (climb < 0.0) s = std::min(s, above / -climb);
+    if (std::isfinite(s) && s > 0.0) return s;
+  }
+  return 0.0;
 }
 
 double RenderTerrain::node(int i, int j) const {
@@ -151,7 +254,9 @@ std::optional<double> RenderTerrain::intersect(const Eigen::Vector3d& o, const E
     const double closing = max_slope_ + std::max(0.0, -climb);
     // Relative precision 0.3 % of the distance at least: below a pixel's footprint for a
     // 1 km DTM seen from a few km, and it bounds the step count over 200 km to a few hundred.
-    const double step = std::max(clearance / closing, std::max(min_step, 3e-3 * t));
+    const double step = std::max({clearance / closing, std::max(min_step, 3e-3 * t),
+                                  local_lipschitz_step(xy, clearance, climb),
+                                  block_step(o, d, t, xy, hs, climb) + 1e-3 * spacing_});
     t_prev = t;
     t += step;
   }

@@ -8,6 +8,12 @@
 // (computed through the ellipsoid), so a ray compared against them sees the terrain where an
 // ellipsoidal model puts it, to well below a metre over the scenario area.
 //
+// Ray casting marches with steps that cannot miss the terrain: the largest of a Lipschitz step
+// (clearance over the steepest slope, of the whole grid or of the blocks around the ray) and a
+// max-map step (clearing a block's highest node until
+// the ray leaves the block: a line maps to a line under the gnomonic projection, and the sphere
+// height along a line lies above its tangent), then bisects the bracketing step.
+//
 // Threading: immutable after construction; all queries are thread-safe.
 
 #include <Eigen/Core>
@@ -69,6 +75,24 @@ class RenderTerrain {
   double inv_spacing_ = 0.0;
   double max_h_ = 0.0;
   double max_slope_ = 1.0;
+  // Maximum heights over square blocks of grid cells (a two-level max map), for long safe steps
+  // of rays above the terrain's local maximum: blocks of `cells` cells, nb per side.
+  struct MaxLevel {
+    int cells = 0;
+    int nb = 0;
+    std::vector<float> max;    // max[bj * nb + bi]
+    std::vector<float> slope;  // steepest slope over the block and its 8 neighbours
+  };
+  std::vector<MaxLevel> max_levels_;  // coarse first
+  void build_max_levels();
+  // The Lipschitz step with the steepest slope near the ray's position (the finest level's
+  // block and its neighbours), capped so that the step stays among them; 0 outside the grid.
+  double local_lipschitz_step(const Eigen::Vector2d& xy, double clearance, double climb) const;
+  // The longest step from t that provably stays above the terrain: inside the largest block
+  // whose maximum the ray clears, up to where it leaves the block or descends to the maximum.
+  // 0 when no block helps.
+  double block_step(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t,
+                    const Eigen::Vector2d& xy, double hs, double climb) const;
 };
 
 }  // namespace aotrack::sim

@@ -4,3 +4,4 @@ aotrack_add_test(sim_geometry_test SOURCES geometry_test.cpp LIBS aotrack_sim ao
 aotrack_add_test(sim_determinism_test SOURCES determinism_test.cpp LIBS aotrack_sim)
 aotrack_add_test(sim_cli_test SOURCES sim_cli_test.cpp LIBS)
 add_dependencies(sim_cli_test aotrack)
+aotrack_add_test(sim_render_terrain_test SOURCES render_terrain_test.cpp LIBS aotrack_sim)
