@@ -14,6 +14,7 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
   j["method"] = std::string(flare::method_name(r.method));
   j["converged"] = r.converged;
   j["iterations"] = r.iterations;
+  j["widened_search"] = r.widened;
   j["window_width_px"] = r.window_width_px;
   j["principal_point"] = {r.principal_point_px.x(), r.principal_point_px.y()};
   j["sun_px"] = r.sun_px ? nlohmann::json{r.sun_px->x(), r.sun_px->y()} : nlohmann::json();

@@ -42,6 +42,12 @@ struct FlareConfig {
   double fine_step_deg = 0.25;       // second sweep, +- one coarse step around the best
   int fallback_downsample = 2;       // global candidates are extracted at 1/this resolution
   double sun_prior_range_deg = 6.0;  // with a sun blob, sweep only +- this around its line
+  // Sun path: when the sun's predicted image lies in the frame and the window about its line
+  // gives no converged line (an attitude error, mostly yaw, turns the line fast when the sun is
+  // near the image centre), sweep +- this about the predicted line as the image-only search
+  // does and refine from the best; kept when it converges on at least as many candidates.
+  // 0 turns it off.
+  double sun_search_range_deg = 20.0;
 
   // --- verification over time -------------------------------------------------------------------
   double accept_distance_px = 25.0;  // a flare lies at most this far from the final line [px]

@@ -114,6 +114,47 @@ double FlareDetector::reject_near_bright(const SunHint& sun, int image_width) {
   return sun_radius;
 }
 
+int FlareDetector::fit_passes(const cv::Mat& image, const Eigen::Vector2d& c, double alpha0_rad,
+                              const SunHint& sun, FlareResult& r) {
+  const CandidateParams params = CandidateParams::from_config(cfg_, image.cols);
+  const double huber = cfg_.scaled(cfg_.huber_delta_px, image.cols);
+  const double thr = core::deg2rad(cfg_.alpha_threshold_deg);
+  const double max_step = core::deg2rad(cfg_.max_step_deg);
+  double alpha = core::wrap_line_angle(alpha0_rad);
+  FlareWindow win{alpha, c, r.window_width_px, image.cols, image.rows};
+  r.converged = false;
+  r.iterations = 0;
+  int fitted = 0;
+  for (int it = 1; it <= cfg_.max_iterations; ++it) {
+    win.alpha_rad = alpha;
+    strip_.extract(image, win);
+    extractor_.extract(strip_, params, cands_, exclusions_, cfg_.max_elongation);
+    r.sun_radius_px = reject_near_bright(sun, image.cols);
+    reject_clutter(cands_, cfg_.scaled(cfg_.clutter_radius_px, image.cols),
+                   cfg_.clutter_max_neighbours);
+    r.iterations = it;
+    points_.clear();
+    for (const auto& cand : cands_) {
+      if (cand.reject == RejectReason::kNone) points_.push_back({cand.centre_px, cand.weight});
+    }
+    fitted = static_cast<int>(points_.size());
+    if (fitted < cfg_.min_fit_candidates) break;
+    const LineFitResult fit = fit_line_through_point(points_, c, alpha, huber);
+    if (!fit.ok) break;
+    // Signed change in (-pi/2, pi/2], limited to max_step.
+    double step = core::wrap_line_angle(fit.alpha_rad - alpha);
+    if (step > core::kPi / 2) step -= core::kPi;
+    step = std::clamp(step, -max_step, max_step);
+    alpha = core::wrap_line_angle(alpha + step);
+    if (std::abs(step) <= thr) {
+      r.converged = true;
+      break;
+    }
+  }
+  r.alpha_rad = alpha;
+  return fitted;
+}
+
 core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
                                                      const core::CameraModel& camera,
                                                      double alpha0_rad, FlareMethod method,
@@ -128,39 +169,29 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
   r.alpha_initial_rad = core::wrap_line_angle(alpha0_rad);
   r.sun_px = sun.px;
   const Eigen::Vector2d c = r.principal_point_px;
-  const CandidateParams params = CandidateParams::from_config(cfg_, image.cols);
-  const double huber = cfg_.scaled(cfg_.huber_delta_px, image.cols);
-  const double thr = core::deg2rad(cfg_.alpha_threshold_deg);
-  const double max_step = core::deg2rad(cfg_.max_step_deg);
-
-  double alpha = r.alpha_initial_rad;
-  FlareWindow win{alpha, c, r.window_width_px, image.cols, image.rows};
-  for (int it = 1; it <= cfg_.max_iterations; ++it) {
-    win.alpha_rad = alpha;
-    strip_.extract(image, win);
-    extractor_.extract(strip_, params, cands_, exclusions_, cfg_.max_elongation);
-    r.sun_radius_px = reject_near_bright(sun, image.cols);
-    reject_clutter(cands_, cfg_.scaled(cfg_.clutter_radius_px, image.cols),
-                   cfg_.clutter_max_neighbours);
-    r.iterations = it;
-    points_.clear();
-    for (const auto& cand : cands_) {
-      if (cand.reject == RejectReason::kNone) points_.push_back({cand.centre_px, cand.weight});
-    }
-    if (static_cast<int>(points_.size()) < cfg_.min_fit_candidates) break;
-    const LineFitResult fit = fit_line_through_point(points_, c, alpha, huber);
-    if (!fit.ok) break;
-    // Signed change in (-pi/2, pi/2], limited to max_step.
-    double step = core::wrap_line_angle(fit.alpha_rad - alpha);
-    if (step > core::kPi / 2) step -= core::kPi;
-    step = std::clamp(step, -max_step, max_step);
-    alpha = core::wrap_line_angle(alpha + step);
-    if (std::abs(step) <= thr) {
-      r.converged = true;
-      break;
+  const int fitted = fit_passes(image, c, r.alpha_initial_rad, sun, r);
+  // Sun path without a converged line: sweep about the prediction (cfg.sun_search_range_deg).
+  const bool sun_in_frame = sun.px && sun.px->x() >= 0 && sun.px->y() >= 0 &&
+                            sun.px->x() < image.cols && sun.px->y() < image.rows;
+  if (method == FlareMethod::kSun && !r.converged && sun_in_frame &&
+      cfg_.sun_search_range_deg > 0.0) {
+    const DirectionEstimate est =
+        search_.search_near(image, c, cfg_, r.window_width_px, r.alpha_initial_rad,
+                            core::deg2rad(cfg_.sun_search_range_deg));
+    if (est.found) {
+      FlareResult wide = r;
+      const int n = fit_passes(image, c, est.alpha_rad, sun, wide);
+      if (wide.converged && n >= fitted) {
+        wide.widened = true;
+        wide.iterations += r.iterations;
+        r = std::move(wide);
+      } else {
+        fit_passes(image, c, r.alpha_initial_rad, sun, r);  // its candidates back
+      }
     }
   }
-  r.alpha_rad = alpha;
+  const double alpha = r.alpha_rad;
+  FlareWindow win{alpha, c, r.window_width_px, image.cols, image.rows};
 
   // The last pass's candidates against the final line.
   win.alpha_rad = alpha;

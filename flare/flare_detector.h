@@ -2,7 +2,10 @@
 // The lens flare stage for one camera (paper Fig. 7): the initial direction (from the sun when
 // the frame's meta is usable, else from the image), then repeat { window, candidates, robust
 // line fit, update alpha } until |delta alpha| <= alpha_threshold or max_iterations, then the
-// final classification against the line, temporal verification and the mask.
+// final classification against the line, temporal verification and the mask. On the sun path,
+// when the sun's image lies in the frame and no line converges in the window about its
+// prediction, alpha is swept about the prediction (FlareConfig::sun_search_range_deg) and the
+// refinement restarts from the best.
 //
 // Threading: an algorithm without threads or clocks of its own besides timing itself; it keeps
 // scratch buffers, so one detector serves one stage (camera) and calls must not overlap. The
@@ -59,6 +62,10 @@ class FlareDetector {
 
  private:
   explicit FlareDetector(const FlareConfig& cfg) : cfg_(cfg) {}
+  // The window / candidates / fit loop from alpha0: sets r's alpha, converged, iterations and
+  // sun radius; cands_ keeps the last pass's candidates. Returns how many the last pass fitted.
+  int fit_passes(const cv::Mat& image, const Eigen::Vector2d& c, double alpha0_rad,
+                 const SunHint& sun, FlareResult& r);
   // Rejects candidates near exclusions and the sun; returns the sun radius found [px].
   double reject_near_bright(const SunHint& sun, int image_width);
 

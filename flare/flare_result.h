@@ -81,7 +81,8 @@ struct FlareResult {
   double alpha_initial_rad = 0.0;  // where the refinement started
   FlareMethod method = FlareMethod::kImage;
   bool converged = false;        // the last update was below alpha_threshold within max_iterations
-  int iterations = 0;            // window / candidates / fit passes run
+  int iterations = 0;            // window / candidates / fit passes run (of the kept refinement)
+  bool widened = false;          // the sun path's line came from the sweep about the prediction
   double window_width_px = 0.0;  // w used for this image size [px]
   Eigen::Vector2d principal_point_px{0, 0};  // c [px]
   std::optional<Eigen::Vector2d> sun_px;     // the sun's image (predicted or the blob's centre)

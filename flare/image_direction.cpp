@@ -88,9 +88,8 @@ std::optional<SunBlob> find_sun_blob(const cv::Mat& small, double scale, int sat
   return best;
 }
 
-DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen::Vector2d& c,
-                                               const FlareConfig& cfg, double window_width_px) {
-  DirectionEstimate est;
+void ImageDirectionSearch::extract_global(const cv::Mat& image, const FlareConfig& cfg,
+                                          DirectionEstimate& est) {
   const int k = cfg.fallback_downsample;
   if (k > 1) {
     cv::resize(image, small_, cv::Size(image.cols / k, image.rows / k), 0, 0, cv::INTER_AREA);
@@ -123,6 +122,12 @@ DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen
   }
   reject_clutter(cands_, cfg.scaled(cfg.clutter_radius_px, image.cols), cfg.clutter_max_neighbours);
   for (const auto& cand : cands_) est.candidates += cand.reject == RejectReason::kNone ? 1 : 0;
+}
+
+DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen::Vector2d& c,
+                                               const FlareConfig& cfg, double window_width_px) {
+  DirectionEstimate est;
+  extract_global(image, cfg, est);
 
   const double half = 0.5 * window_width_px;
   const double coarse = core::deg2rad(cfg.coarse_step_deg);
@@ -143,6 +148,25 @@ DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen
   }
   est.alpha_rad = best;
   est.score = score;
+  return est;
+}
+
+DirectionEstimate ImageDirectionSearch::search_near(const cv::Mat& image,
+                                                    const Eigen::Vector2d& c,
+                                                    const FlareConfig& cfg, double window_width_px,
+                                                    double alpha_center_rad, double range_rad) {
+  DirectionEstimate est;
+  extract_global(image, cfg, est);
+  const double half = 0.5 * window_width_px;
+  const double coarse = std::min(core::deg2rad(cfg.coarse_step_deg), range_rad);
+  const double fine = core::deg2rad(cfg.fine_step_deg);
+  double score = 0.0;
+  double best = sweep_best(cands_, c, alpha_center_rad - range_rad, alpha_center_rad + range_rad,
+                           coarse, half, &score);
+  best = sweep_best(cands_, c, best - coarse, best + coarse, fine, half, &score);
+  est.alpha_rad = core::wrap_line_angle(best);
+  est.score = score;
+  est.found = score > 0.0;
   return est;
 }
 

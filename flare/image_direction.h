@@ -59,10 +59,17 @@ class ImageDirectionSearch {
   // image: CV_8UC1; c: principal point [px]; window_width_px: w at this image size.
   DirectionEstimate search(const cv::Mat& image, const Eigen::Vector2d& c, const FlareConfig& cfg,
                            double window_width_px);
+  // The same candidates, swept only over alpha_center +- range (coarse, then fine steps): the
+  // sun path's search when the window about the predicted line finds nothing.
+  DirectionEstimate search_near(const cv::Mat& image, const Eigen::Vector2d& c,
+                                const FlareConfig& cfg, double window_width_px,
+                                double alpha_center_rad, double range_rad);
   // The global candidates of the last search (after sun and blooming rejection).
   const std::vector<FlareCandidate>& candidates() const { return cands_; }
 
  private:
+  // Downsampling, the sun blob and the global candidates with their rejections, into est/cands_.
+  void extract_global(const cv::Mat& image, const FlareConfig& cfg, DirectionEstimate& est);
   CandidateExtractor extractor_;
   cv::Mat small_, mid_, tiny_;
   SunBlobBuffers sun_buf_;

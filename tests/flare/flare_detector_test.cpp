@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "core/angles.h"
 #include "tests/flare/synthetic_flare_frame.h"
 
@@ -87,6 +89,51 @@ TEST(FlareDetector, RefinementConvergesFromInitialErrorsOfSeveralDegrees) {
       EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true << " error " << err;
     }
   }
+}
+
+// A yaw error of a few degrees turns the predicted line by 10-15 deg when the sun is near the
+// image centre: the window about it misses the ghosts. The sweep about the prediction finds the
+// line again; without it (sun_search_range_deg = 0) the refinement fails on these cases.
+TEST(FlareDetector, SweepAboutThePredictionRecoversALargeLineError) {
+  FlareConfig narrow_cfg;
+  narrow_cfg.declare_unverified = true;
+  narrow_cfg.sun_search_range_deg = 0.0;
+  auto narrow = FlareDetector::create(narrow_cfg);
+  ASSERT_TRUE(narrow.ok());
+  auto det = make_detector();
+  int narrow_failures = 0;
+  int cases = 0;
+  for (double alpha_true : {30.0, 117.0}) {
+    test::SyntheticScene s;
+    s.alpha_rad = deg2rad(alpha_true);
+    s.sun_distance_px = 1000;  // the sun in the image, ~1000 px from its centre
+    // No ghost near the centre: at 12 deg off, every one lies 90+ px from the predicted line,
+    // outside the 120 px window.
+    s.ghosts = {{0.45, 16, 30}, {-0.45, 20, 28}, {-0.7, 12, 40}, {0.7, 9, 45}, {0.9, 14, 35}};
+    s.seed = static_cast<unsigned>(alpha_true) + 3;
+    const cv::Mat img = test::render_scene(s);
+    for (double err : {-15.0, -12.0, 12.0, 15.0}) {
+      ++cases;
+      const auto sun = test::sun_with_error(s, deg2rad(err));
+      ASSERT_TRUE(sun.image.in_image);
+      auto r = det.detect(img, s.camera(), sun, nullptr);
+      ASSERT_TRUE(r.ok());
+      EXPECT_EQ(r->method, FlareMethod::kSun);
+      EXPECT_TRUE(r->converged) << "alpha " << alpha_true << " error " << err;
+      EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true << " error " << err;
+      EXPECT_GE(r->flares.size(), 4u);
+      auto n = narrow->detect(img, s.camera(), sun, nullptr);
+      ASSERT_TRUE(n.ok());
+      EXPECT_FALSE(n->widened);
+      if (!n->converged || alpha_error_deg(*n, s) > 2.0) {
+        ++narrow_failures;
+        EXPECT_TRUE(r->widened) << "alpha " << alpha_true << " error " << err;
+      }
+    }
+  }
+  std::printf("window about the prediction alone failed in %d of %d cases\n", narrow_failures,
+              cases);
+  EXPECT_GE(narrow_failures, cases / 2);
 }
 
 TEST(FlareDetector, ReportsNotConvergedWithoutCandidates) {
