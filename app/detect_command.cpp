@@ -105,8 +105,9 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
   auto meta = parse_frame_meta(cmd, o.meta);
   if (!meta) return usage_error(name, meta.error().message);
   if (!o.dtm.empty() && !*meta) {
-    return usage_error(name, "--dtm needs the frame's meta (--utc --lat --lon --alt --roll "
-                             "--pitch --yaw): the horizon depends on the pose");
+    return usage_error(name,
+                       "--dtm needs the frame's meta (--utc --lat --lon --alt --roll "
+                       "--pitch --yaw): the horizon depends on the pose");
   }
   core::CameraModel camera;
   if (!o.camera.empty()) {
@@ -219,11 +220,10 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
     }
     for (const auto& d : all) {
       const int r = std::max(12, static_cast<int>(d.size_px));
-      const cv::Scalar col = d.detector == core::DetectorId::kMorphological
-                                 ? cv::Scalar(0, 0, 255)
-                                 : cv::Scalar(0, 255, 0);
-      cv::circle(vis, {static_cast<int>(d.centroid_px.x()), static_cast<int>(d.centroid_px.y())},
-                 r, col, 3);
+      const cv::Scalar col = d.detector == core::DetectorId::kMorphological ? cv::Scalar(0, 0, 255)
+                                                                            : cv::Scalar(0, 255, 0);
+      cv::circle(vis, {static_cast<int>(d.centroid_px.x()), static_cast<int>(d.centroid_px.y())}, r,
+                 col, 3);
     }
     const double s = std::min(1.0, static_cast<double>(o.overlay_width) / vis.cols);
     cv::Mat small;

@@ -65,7 +65,9 @@ int run_tracks(const TracksArgs& a) {
 }  // namespace
 
 CommandAction add_eval_command(CLI::App& app) {
-  auto* cmd = app.add_subcommand("eval", "Score tracks, detections or the flare stage against truth; the paper's Table I suite");
+  auto* cmd = app.add_subcommand(
+      "eval",
+      "Score tracks, detections or the flare stage against truth; the paper's Table I suite");
   cmd->require_subcommand(1);
 
   auto* tr = cmd->add_subcommand(
@@ -128,7 +130,8 @@ CommandAction add_eval_command(CLI::App& app) {
       std::cout << r->markdown;
       return kExitOk;
     }
-    return usage_error(cmd->get_name(), "a subcommand is required: tracks, suite, flare or detections");
+    return usage_error(cmd->get_name(),
+                       "a subcommand is required: tracks, suite, flare or detections");
   };
 }
 

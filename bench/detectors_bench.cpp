@@ -49,7 +49,8 @@ const Frames& frames() {
     for (int i = 0; i < 6; ++i) {
       const cv::Point2d c(300.0 + 500 * i, i % 2 == 0 ? 500.0 : 1800.0);
       const Eigen::Vector2d q = detectors::apply_homography(H.inverse(), {c.x - 8, c.y});
-      test::draw_aircraft(b, c, 6.0, b.at<float>(static_cast<int>(c.y), static_cast<int>(c.x)) - 40);
+      test::draw_aircraft(b, c, 6.0,
+                          b.at<float>(static_cast<int>(c.y), static_cast<int>(c.x)) - 40);
       test::draw_aircraft(a, {q.x(), q.y()}, 6.0,
                           a.at<float>(static_cast<int>(q.y()), static_cast<int>(q.x())) - 40);
     }

@@ -13,7 +13,7 @@ namespace aotrack::detectors {
 namespace {
 
 constexpr double kMinResidualSigma = 1.5;  // floor of the robust residual scale [DN]
-constexpr double kTargetPoints = 4000.0;    // template pixels kept for the iterations
+constexpr double kTargetPoints = 4000.0;   // template pixels kept for the iterations
 
 cv::Matx33d to_cv(const Eigen::Matrix3d& m) {
   cv::Matx33d c;
@@ -28,9 +28,9 @@ double max_displacement(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b, cv::
   const double w = size.width - 1.0;
   const double h = size.height - 1.0;
   double d = 0.0;
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0),
-                                  Eigen::Vector2d(0, h), Eigen::Vector2d(w, h),
-                                  Eigen::Vector2d(0.5 * w, 0.5 * h)}) {
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(0, 0), Eigen::Vector2d(w, 0), Eigen::Vector2d(0, h), Eigen::Vector2d(w, h),
+        Eigen::Vector2d(0.5 * w, 0.5 * h)}) {
     d = std::max(d, (apply_homography(a, p) - apply_homography(b, p)).norm());
   }
   return d;
@@ -71,12 +71,23 @@ void pool_row(const std::uint8_t* acc, int n, std::uint8_t* dst, int width) {
 
 void pool_row_any(const std::uint8_t* acc, int n, int f, std::uint8_t* dst, int width) {
   switch (f) {
-    case 1: pool_row<1>(acc, n, dst, width); return;
-    case 2: pool_row<2>(acc, n, dst, width); return;
-    case 4: pool_row<4>(acc, n, dst, width); return;
-    case 8: pool_row<8>(acc, n, dst, width); return;
-    case 16: pool_row<16>(acc, n, dst, width); return;
-    default: break;
+    case 1:
+      pool_row<1>(acc, n, dst, width);
+      return;
+    case 2:
+      pool_row<2>(acc, n, dst, width);
+      return;
+    case 4:
+      pool_row<4>(acc, n, dst, width);
+      return;
+    case 8:
+      pool_row<8>(acc, n, dst, width);
+      return;
+    case 16:
+      pool_row<16>(acc, n, dst, width);
+      return;
+    default:
+      break;
   }
   for (int x = 0; x < width; ++x) {
     std::uint8_t any = 0;
@@ -262,8 +273,9 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
 
   // One pass over the template: the texture test on all usable pixels, and the strongest
   // gradient of each cell kept for the iterations (sparse direct alignment).
-  const int cell = std::max(2, static_cast<int>(std::lround(
-                                   std::sqrt(static_cast<double>(cur.total()) / kTargetPoints))));
+  const int cell = std::max(
+      2,
+      static_cast<int>(std::lround(std::sqrt(static_cast<double>(cur.total()) / kTargetPoints))));
   const int ncx = (cur.cols + cell - 1) / cell;
   const int ncy = (cur.rows + cell - 1) / cell;
   best_.assign(static_cast<std::size_t>(ncx * ncy), Point{});
@@ -335,9 +347,8 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
   // T(x) ~ I(HL^-1 W x).
   auto rotation_warp = [&](const Eigen::Vector3d& w) {
     const double angle = w.norm();
-    const Eigen::Matrix3d R =
-        angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                  : Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d R = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                        : Eigen::Matrix3d::Identity();
     return Eigen::Matrix3d(KL * R * KL_inv);
   };
   const int iw = i_.cols;
@@ -367,7 +378,8 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
       const float ay = static_cast<float>(sy - y0);
       const float* r0 = i_.ptr<float>(y0) + x0;
       const float* r1 = i_.ptr<float>(y0 + 1) + x0;
-      const float v = (1 - ay) * ((1 - ax) * r0[0] + ax * r0[1]) + ay * ((1 - ax) * r1[0] + ax * r1[1]);
+      const float v =
+          (1 - ay) * ((1 - ax) * r0[0] + ax * r0[1]) + ay * ((1 - ax) * r1[0] + ax * r1[1]);
       samples_[k] = v;
       n += 1;
       st += q.t;
@@ -413,7 +425,7 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
         const Eigen::Matrix<double, 2, 3> J = jacobian(x, y);
         const Eigen::Matrix2d cov = J * C * J.transpose();
         const double lmax = 0.5 * (cov.trace() + std::sqrt(std::pow(cov(0, 0) - cov(1, 1), 2) +
-                                                          4 * cov(0, 1) * cov(0, 1)));
+                                                           4 * cov(0, 1) * cov(0, 1)));
         sigma_corner = std::max(sigma_corner, std::sqrt(std::max(lmax, 0.0)));
       }
     }
@@ -488,8 +500,7 @@ RegistrationResult FrameRegistration::refine(const cv::Mat& current, std::int64_
                                              const cv::Mat& previous, std::int64_t previous_id,
                                              const cv::Mat& current_flare,
                                              const cv::Mat& previous_flare,
-                                             const Eigen::Matrix3d& H_imu,
-                                             const Eigen::Matrix3d& K,
+                                             const Eigen::Matrix3d& H_imu, const Eigen::Matrix3d& K,
                                              const cv::Mat& current_sky,
                                              const RegistrationParams& p) {
   RegistrationResult r;

@@ -53,9 +53,10 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
     const core::CameraModel& camera, MorphologicalState& st,
     std::vector<core::Detection>& out) const {
   out.clear();
-  for (const std::string& e : {check_frame(image, camera, "morphological detector: image"),
-                               check_mask(sky_mask, image, "morphological detector: sky mask"),
-                               check_mask(flare_mask, image, "morphological detector: flare mask")}) {
+  for (const std::string& e :
+       {check_frame(image, camera, "morphological detector: image"),
+        check_mask(sky_mask, image, "morphological detector: sky mask"),
+        check_mask(flare_mask, image, "morphological detector: flare mask")}) {
     if (!e.empty()) return core::Error{e};
   }
   MorphologicalReport report;
@@ -93,7 +94,8 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
   const cv::Rect region = nonzero_rows(st.valid);
   report.searched = region;
   report.sky_fraction =
-      region.empty() ? 0.0 : cv::countNonZero(st.valid(region)) / static_cast<double>(image.total());
+      region.empty() ? 0.0
+                     : cv::countNonZero(st.valid(region)) / static_cast<double>(image.total());
 
   st.blobs.begin(image.size());
   if (!region.empty()) {

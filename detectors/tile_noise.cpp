@@ -144,7 +144,8 @@ void TileNoiseMap::estimate(const cv::Mat& stat, const cv::Mat& valid, const cv:
     return v[v.size() / 2];
   };
   auto median_of_n = [](std::array<float, 9>& v, std::size_t n) {
-    std::nth_element(v.begin(), v.begin() + static_cast<long>(n / 2), v.begin() + static_cast<long>(n));
+    std::nth_element(v.begin(), v.begin() + static_cast<long>(n / 2),
+                     v.begin() + static_cast<long>(n));
     return v[n / 2];
   };
   std::array<float, 2> frame_thr{};
@@ -163,8 +164,9 @@ void TileNoiseMap::estimate(const cv::Mat& stat, const cv::Mat& valid, const cv:
       if (v.empty()) break;
       frame_has[static_cast<std::size_t>(cls)] = true;
       const float m = median_of(v);
-      (field == 0 ? frame_thr : field == 1 ? frame_sigma : frame_median)[static_cast<std::size_t>(
-          cls)] = m;
+      (field == 0   ? frame_thr
+       : field == 1 ? frame_sigma
+                    : frame_median)[static_cast<std::size_t>(cls)] = m;
     }
   }
   const float floor_sigma = static_cast<float>(p.min_sigma_dn);

@@ -55,8 +55,8 @@ void score_camera_frame(const std::vector<core::Detection>& morph,
     const double r = match_radius(*v);
     const bool m = std::any_of(morph.begin(), morph.end(),
                                [&](const auto& d) { return near(d, v->pixel, r); });
-    const bool f = std::any_of(diff.begin(), diff.end(),
-                               [&](const auto& d) { return near(d, v->pixel, r); });
+    const bool f =
+        std::any_of(diff.begin(), diff.end(), [&](const auto& d) { return near(d, v->pixel, r); });
     ++bin.visible;
     bin.morph += m ? 1 : 0;
     bin.diff += f ? 1 : 0;
@@ -82,7 +82,8 @@ void score_camera_frame(const std::vector<core::Detection>& morph,
 core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::path& dir,
                                                       const DetectionEvalOptions& opt,
                                                       const PipelineProgress& progress) {
-  if (const auto e = opt.validate(); !e.empty()) return core::Error{"detection evaluation: " + e[0]};
+  if (const auto e = opt.validate(); !e.empty())
+    return core::Error{"detection evaluation: " + e[0]};
   auto truth = SequenceTruth::load(dir);
   if (!truth) return truth.error();
   if (!truth->has_visibility()) {
@@ -105,7 +106,8 @@ core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::pat
   }
   std::size_t total = chain.size();
   if (opt.pipeline.max_frames) {
-    total = std::min(total, static_cast<std::size_t>(std::max<std::int64_t>(0, *opt.pipeline.max_frames)));
+    total = std::min(total,
+                     static_cast<std::size_t>(std::max<std::int64_t>(0, *opt.pipeline.max_frames)));
   }
   for (std::size_t row = 0; row < total; ++row) {
     FrameSet set = chain.make_set(row);
@@ -150,8 +152,8 @@ nlohmann::json detection_report_json(const DetectionEvalReport& r) {
           {"ghosts_in_view", r.ghosts_in_view},
           {"terrain", r.terrain},
           {"range_bins", bins},
-          {"false_detections", {{"morphological", fj(r.false_morph)},
-                                {"differencing", fj(r.false_diff)}}}};
+          {"false_detections",
+           {{"morphological", fj(r.false_morph)}, {"differencing", fj(r.false_diff)}}}};
 }
 
 namespace {
@@ -159,8 +161,8 @@ namespace {
 std::string rate(std::int64_t hit, std::int64_t of) {
   if (of == 0) return "–";
   std::ostringstream s;
-  s << std::fixed << std::setprecision(0) << 100.0 * static_cast<double>(hit) / static_cast<double>(of)
-    << " %";
+  s << std::fixed << std::setprecision(0)
+    << 100.0 * static_cast<double>(hit) / static_cast<double>(of) << " %";
   return s.str();
 }
 
@@ -201,7 +203,8 @@ std::string detection_report_markdown(const std::vector<DetectionEvalReport>& ru
     }
     md << '\n';
   }
-  md << "\n| false detections per frame | morph | of which on a flare | diff | of which on a flare |\n"
+  md << "\n| false detections per frame | morph | of which on a flare | diff | of which on a flare "
+        "|\n"
         "|---|---|---|---|---|\n";
   for (const auto& r : runs) {
     md << "| " << run_label(r) << " | " << per_frame(r.false_morph.total, r.camera_frames) << " | "

@@ -151,8 +151,7 @@ DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen
   return est;
 }
 
-DirectionEstimate ImageDirectionSearch::search_near(const cv::Mat& image,
-                                                    const Eigen::Vector2d& c,
+DirectionEstimate ImageDirectionSearch::search_near(const cv::Mat& image, const Eigen::Vector2d& c,
                                                     const FlareConfig& cfg, double window_width_px,
                                                     double alpha_center_rad, double range_rad) {
   DirectionEstimate est;

@@ -92,12 +92,10 @@ void RenderTerrain::build_max_levels() {
     for (int j = 0; j + 1 < size_; ++j) {
       for (int i = 0; i + 1 < size_; ++i) {
         const double h0 = node(i, j);
-        const auto s = static_cast<float>(std::max(std::abs(node(i + 1, j) - h0),
-                                                   std::abs(node(i, j + 1) - h0)) *
-                                          inv_spacing_);
-        const std::size_t b =
-            static_cast<std::size_t>(std::min(j / cells, lv.nb - 1)) * lv.nb +
-            std::min(i / cells, lv.nb - 1);
+        const auto s = static_cast<float>(
+            std::max(std::abs(node(i + 1, j) - h0), std::abs(node(i, j + 1) - h0)) * inv_spacing_);
+        const std::size_t b = static_cast<std::size_t>(std::min(j / cells, lv.nb - 1)) * lv.nb +
+                              std::min(i / cells, lv.nb - 1);
         own[b] = std::max(own[b], s);
       }
     }
@@ -148,10 +146,9 @@ double RenderTerrain::block_step(const Eigen::Vector3d& o, const Eigen::Vector3d
     // Map coordinate m(t) = (o + t d).xy R / (R - o.z - t d.z): moving toward the block edge
     // in the direction of dm/dt, reached where m(t) = edge.
     double s = std::numeric_limits<double>::infinity();
-    const double edges[2][2] = {{(bi * lv.cells - half_) * spacing_,
-                                 ((bi + 1) * lv.cells - half_) * spacing_},
-                                {(bj * lv.cells - half_) * spacing_,
-                                 ((bj + 1) * lv.cells - half_) * spacing_}};
+    const double edges[2][2] = {
+        {(bi * lv.cells - half_) * spacing_, ((bi + 1) * lv.cells - half_) * spacing_},
+        {(bj * lv.cells - half_) * spacing_, ((bj + 1) * lv.cells - half_) * spacing_}};
     for (int a = 0; a < 2; ++a) {
       const double rate = d[a] * den + p[a] * d.z();  // sign of dm_a/dt
       if (rate == 0.0) continue;

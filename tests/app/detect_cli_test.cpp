@@ -50,8 +50,8 @@ std::string write_frame(const std::string& name, double ax, double ay) {
   img.rowRange(0, kGroundRow).convertTo(s16, CV_16SC1);
   cv::Mat s2 = s16 + sky_noise;
   s2.convertTo(img.rowRange(0, kGroundRow), CV_8UC1);
-  cv::ellipse(img, cv::Point(static_cast<int>(ax), static_cast<int>(ay)), cv::Size(3, 1), 0, 0,
-              360, cv::Scalar(120), cv::FILLED, cv::LINE_AA);
+  cv::ellipse(img, cv::Point(static_cast<int>(ax), static_cast<int>(ay)), cv::Size(3, 1), 0, 0, 360,
+              cv::Scalar(120), cv::FILLED, cv::LINE_AA);
   const std::string path = ::testing::TempDir() + name;
   EXPECT_TRUE(cv::imwrite(path, img));
   return path;
@@ -154,8 +154,9 @@ TEST(DetectCli, BadInputIsNamed) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--previous"), std::string::npos) << r.err;
 
-  r = run_command(kBin + " detect --image " + png + " --utc yesterday --lat 46 --lon 7 --alt 0 "
-                                                      "--roll 0 --pitch 0 --yaw 0");
+  r = run_command(kBin + " detect --image " + png +
+                  " --utc yesterday --lat 46 --lon 7 --alt 0 "
+                  "--roll 0 --pitch 0 --yaw 0");
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("--utc"), std::string::npos) << r.err;
 }

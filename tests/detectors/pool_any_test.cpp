@@ -35,7 +35,7 @@ TEST(PoolAny, EqualsTheBlockwiseOrAtEveryLevel) {
   for (const cv::Size full : {cv::Size(257, 131), cv::Size(640, 480), cv::Size(99, 7)}) {
     cv::Mat mask(full, CV_8UC1);
     rng.fill(mask, cv::RNG::UNIFORM, 0, 256);
-    cv::threshold(mask, mask, 250, 255, cv::THRESH_BINARY);  // sparse, ~2 % set
+    cv::threshold(mask, mask, 250, 255, cv::THRESH_BINARY);      // sparse, ~2 % set
     mask.at<std::uint8_t>(full.height - 1, full.width - 1) = 7;  // any non-zero counts
     for (int level = 0; level <= 5; ++level) {
       // The pyramid level's size (cv::pyrDown rounds up).

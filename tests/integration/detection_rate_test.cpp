@@ -29,7 +29,8 @@ double rate(const nlohmann::json& bin, const char* detector) {
 }
 
 TEST(DetectionRate, AgainstRangeAndFlaresWithTheFlareFilterOffAndOn) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("aotrack_detrate_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("aotrack_detrate_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   const auto sim = run_command(
       kBin + " sim " + (kSrc / "tests/data/scenarios/detection_range_flares.yaml").string() +
@@ -80,14 +81,16 @@ TEST(DetectionRate, AgainstRangeAndFlaresWithTheFlareFilterOffAndOn) {
 }
 
 TEST(DetectionRate, ASequenceWithoutVisibilityTruthIsAnErrorNamingIt) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("aotrack_detrate_bad_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("aotrack_detrate_bad_" + std::to_string(::getpid()));
   fs::remove_all(dir);
-  const auto sim = run_command(kBin + " sim " + (kSrc / "tests/data/scenarios/short_headon.yaml").string() +
-                               " --out " + (dir / "seq").string() +
-                               " --size 160x120 --duration 0.5 --camera left --quiet --overwrite");
+  const auto sim = run_command(
+      kBin + " sim " + (kSrc / "tests/data/scenarios/short_headon.yaml").string() + " --out " +
+      (dir / "seq").string() + " --size 160x120 --duration 0.5 --camera left --quiet --overwrite");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
   fs::remove(dir / "seq/truth/visibility.csv");
-  const auto ev = run_command(kBin + " eval detections --sequence " + (dir / "seq").string() + " --quiet");
+  const auto ev =
+      run_command(kBin + " eval detections --sequence " + (dir / "seq").string() + " --quiet");
   EXPECT_EQ(ev.exit_code, 1);
   EXPECT_NE(ev.err.find("visibility"), std::string::npos) << ev.err;
   EXPECT_NE(ev.err.find((dir / "seq").string()), std::string::npos) << ev.err;

@@ -67,8 +67,7 @@ TEST(RenderTerrain, RayCastingFindsTheSameHitsAsABruteForceMarch) {
   std::uniform_real_distribution<double> alt(1200.0, 2600.0);
   int hits = 0, agree = 0, rays = 0, grazing = 0;
   for (int k = 0; k < 400; ++k) {
-    const Eigen::Vector3d o =
-        ned.ned_from_geodetic(core::Geodetic::from_deg(46.5, 8.0, alt(rng)));
+    const Eigen::Vector3d o = ned.ned_from_geodetic(core::Geodetic::from_deg(46.5, 8.0, alt(rng)));
     const double a = az(rng), e = el(rng);
     const Eigen::Vector3d d(std::cos(e) * std::cos(a), std::cos(e) * std::sin(a), -std::sin(e));
     const double t_max = 40000.0;
@@ -90,8 +89,8 @@ TEST(RenderTerrain, RayCastingFindsTheSameHitsAsABruteForceMarch) {
     // The same surface point: within a few metres along the ray (bisection of the bracket).
     if (std::abs(*fast - ref->t) < 5.0) ++agree;
   }
-  std::printf("%d rays, %d hits (%d grazing), %d within 5 m of the brute-force hit\n", rays,
-              hits, grazing, agree);
+  std::printf("%d rays, %d hits (%d grazing), %d within 5 m of the brute-force hit\n", rays, hits,
+              grazing, agree);
   EXPECT_GT(hits, 100);
   EXPECT_EQ(agree, hits);
 }
