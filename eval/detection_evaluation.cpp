@@ -104,17 +104,10 @@ core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::pat
   for (std::size_t i = 0; i + 1 < opt.range_edges_m.size(); ++i) {
     rep.bins.push_back({opt.range_edges_m[i], opt.range_edges_m[i + 1]});
   }
-  std::size_t total = chain.size();
-  if (opt.pipeline.max_frames) {
-    total = std::min(total,
-                     static_cast<std::size_t>(std::max<std::int64_t>(0, *opt.pipeline.max_frames)));
-  }
+  const std::size_t total = chain.size();  // honours PipelineOptions::max_frames
   for (std::size_t row = 0; row < total; ++row) {
     FrameSet set = chain.make_set(row);
-    if (auto s = chain.decode(set); !s) return s.error();
-    if (auto s = chain.prepare(set, feed.at(set.utc_ns)); !s) return s.error();
-    if (auto s = chain.detect_morph(set); !s) return s.error();
-    if (auto s = chain.detect_diff(set); !s) return s.error();
+    if (auto s = chain.run_detection(set, feed.at(set.utc_ns)); !s) return s.error();
     for (std::size_t c = 0; c < set.cameras.size(); ++c) {
       const CameraFrame& cf = set.cameras[c];
       if (!cf.present) continue;

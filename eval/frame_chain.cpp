@@ -71,8 +71,7 @@ struct FrameChain::Impl {
   tbb::enumerable_thread_specific<std::vector<std::unique_ptr<capture::FrameReader>>> readers;
 
   void add_time(const char* stage, SteadyClock::time_point t0) {
-    const double ms =
-        std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
+    const double ms = std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
     std::lock_guard<std::mutex> l(stats_mutex);
     StageTime& t = st.stages[stage];
     t.total_ms += ms;
@@ -88,8 +87,8 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::Loade
   return create_chain(seq, opt, false);
 }
 
-core::Result<std::unique_ptr<FrameChain>> FrameChain::create_live(
-    const config::LoadedSequence& seq, const PipelineOptions& opt) {
+core::Result<std::unique_ptr<FrameChain>> FrameChain::create_live(const config::LoadedSequence& seq,
+                                                                  const PipelineOptions& opt) {
   return create_chain(seq, opt, true);
 }
 
@@ -144,8 +143,9 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
     m.st.terrain = "WGS84 ellipsoid (no DTM)";
   }
   m.horizon.emplace(m.dtm, terrain::HorizonOptions{});
-  m.terrain_query = m.dtm ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
-                          : std::make_shared<tracking::DtmTerrainQuery>(0.0, terrain::RayOptions{});
+  m.terrain_query = m.dtm
+                        ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
+                        : std::make_shared<tracking::DtmTerrainQuery>(0.0, terrain::RayOptions{});
 
   auto flare_det = flare::FlareDetector::create(opt.flare);
   if (!flare_det) return core::Error{"flare: " + flare_det.error().message};
@@ -189,7 +189,8 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
 std::size_t FrameChain::size() const {
   if (impl_->lanes[0].table == nullptr) return 0;  // live
   std::size_t n = impl_->lanes[0].table->size();
-  if (impl_->opt.max_frames) n = std::min<std::size_t>(n, static_cast<std::size_t>(*impl_->opt.max_frames));
+  if (impl_->opt.max_frames)
+    n = std::min<std::size_t>(n, static_cast<std::size_t>(*impl_->opt.max_frames));
   return n;
 }
 
@@ -324,15 +325,21 @@ core::Status FrameChain::warm_up() {
     const cv::Mat no_flare = cv::Mat::zeros(h, w, CV_8UC1);
     if (lane.flare) {
       auto fr = lane.flare->detect(image, lane.model, std::nullopt, nullptr);
-      if (!fr) return core::Error{"warm-up, flare, camera " + lane.spec->id + ": " + fr.error().message};
+      if (!fr)
+        return core::Error{"warm-up, flare, camera " + lane.spec->id + ": " + fr.error().message};
     }
     std::vector<core::Detection> out;
     auto mr = m.morph->detect(image, sky, no_flare, lane.model, lane.morph_state, out);
-    if (!mr) return core::Error{"warm-up, morphological, camera " + lane.spec->id + ": " + mr.error().message};
+    if (!mr)
+      return core::Error{"warm-up, morphological, camera " + lane.spec->id + ": " +
+                         mr.error().message};
     const detectors::DiffFrame cur{image, no_flare, sky, -1};
     const detectors::DiffFrame prev{image, no_flare, cv::Mat(), -1};
-    auto dr = m.diff->detect(cur, prev, lane.model, Eigen::Matrix3d::Identity(), lane.diff_state, out);
-    if (!dr) return core::Error{"warm-up, differencing, camera " + lane.spec->id + ": " + dr.error().message};
+    auto dr =
+        m.diff->detect(cur, prev, lane.model, Eigen::Matrix3d::Identity(), lane.diff_state, out);
+    if (!dr)
+      return core::Error{"warm-up, differencing, camera " + lane.spec->id + ": " +
+                         dr.error().message};
   }
   return core::ok_status();
 }
@@ -344,12 +351,19 @@ core::Status FrameChain::detect_morph(FrameSet& set) {
     Lane& lane = m.lanes[c];
     CameraFrame& cf = set.cameras[c];
     if (!cf.present) continue;
-    auto r = m.morph->detect(cf.image, cf.sky, cf.flare_mask, lane.model, lane.morph_state,
-                             cf.morph);
+    auto r =
+        m.morph->detect(cf.image, cf.sky, cf.flare_mask, lane.model, lane.morph_state, cf.morph);
     if (!r) return core::Error{"morphological, camera " + lane.spec->id + ": " + r.error().message};
   }
   m.add_time("morph", t0);
   return core::ok_status();
+}
+
+core::Status FrameChain::run_detection(FrameSet& set, const core::FrameMeta& meta) {
+  if (auto s = decode(set); !s) return s;
+  if (auto s = prepare(set, meta); !s) return s;
+  if (auto s = detect_morph(set); !s) return s;
+  return detect_diff(set);
 }
 
 core::Status FrameChain::detect_diff(FrameSet& set) {

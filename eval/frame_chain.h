@@ -19,11 +19,10 @@
 #include <filesystem>
 #include <functional>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "config/sequence_loader.h"
 #include "core/detection.h"
@@ -86,6 +85,9 @@ class FrameChain {
   core::Status detect_morph(FrameSet& set);
   core::Status detect_diff(FrameSet& set);
   core::Result<tracking::TrackerOutput> track(FrameSet& set);
+  // decode, prepare, detect_morph and detect_diff one after another on the calling thread (the
+  // evaluation's sequential runs); the first failure is returned.
+  core::Status run_detection(FrameSet& set, const core::FrameMeta& meta);
 
   // Runs the flare stage and both detectors once per camera on a synthetic frame (sensor-like
   // noise on a sky gradient, all sky, no motion) so that buffer allocation, TBB's worker start-up

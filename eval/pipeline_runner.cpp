@@ -24,10 +24,7 @@ core::Result<PipelineRunStats> run_pipeline(const std::filesystem::path& dir,
   const std::size_t total = chain.size();
   for (std::size_t row = 0; row < total; ++row) {
     FrameSet set = chain.make_set(row);
-    if (auto s = chain.decode(set); !s) return s.error();
-    if (auto s = chain.prepare(set, feed.at(set.utc_ns)); !s) return s.error();
-    if (auto s = chain.detect_morph(set); !s) return s.error();
-    if (auto s = chain.detect_diff(set); !s) return s.error();
+    if (auto s = chain.run_detection(set, feed.at(set.utc_ns)); !s) return s.error();
     auto r = chain.track(set);
     if (!r) return r.error();
     for (const auto& tr : r->tracks) out << tracking::track_to_json_line(tr) << '\n';
