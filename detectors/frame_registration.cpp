@@ -52,8 +52,18 @@ int smooth_size_at_most(int n) {
 
 namespace {
 
-// dst[x] = 255 when any of acc[x F .. x F + F - 1] (clipped to n) is non-zero, else 0. With F a
-// compile-time constant the inner loop unrolls and vectorises.
+// dst[x] = 255 when any of acc[x f .. x f + f - 1] (clipped to n) is non-zero, else 0, for x in
+// [from, width).
+void pool_span(const std::uint8_t* acc, int n, int f, std::uint8_t* dst, int from, int width) {
+  for (int x = from; x < width; ++x) {
+    std::uint8_t any = 0;
+    for (int sx = x * f; sx < std::min(n, x * f + f); ++sx) any |= acc[sx];
+    dst[x] = any != 0 ? 255 : 0;
+  }
+}
+
+// The same with F a compile-time constant for the blocks that lie wholly inside the row: the
+// inner loop unrolls and vectorises.
 template <int F>
 void pool_row(const std::uint8_t* acc, int n, std::uint8_t* dst, int width) {
   const int full = std::min(width, n / F);
@@ -62,37 +72,23 @@ void pool_row(const std::uint8_t* acc, int n, std::uint8_t* dst, int width) {
     for (int k = 0; k < F; ++k) any |= acc[x * F + k];
     dst[x] = any != 0 ? 255 : 0;
   }
-  for (int x = full; x < width; ++x) {
-    std::uint8_t any = 0;
-    for (int sx = x * F; sx < std::min(n, x * F + F); ++sx) any |= acc[sx];
-    dst[x] = any != 0 ? 255 : 0;
-  }
+  pool_span(acc, n, F, dst, full, width);
 }
 
 void pool_row_any(const std::uint8_t* acc, int n, int f, std::uint8_t* dst, int width) {
   switch (f) {
     case 1:
-      pool_row<1>(acc, n, dst, width);
-      return;
+      return pool_row<1>(acc, n, dst, width);
     case 2:
-      pool_row<2>(acc, n, dst, width);
-      return;
+      return pool_row<2>(acc, n, dst, width);
     case 4:
-      pool_row<4>(acc, n, dst, width);
-      return;
+      return pool_row<4>(acc, n, dst, width);
     case 8:
-      pool_row<8>(acc, n, dst, width);
-      return;
+      return pool_row<8>(acc, n, dst, width);
     case 16:
-      pool_row<16>(acc, n, dst, width);
-      return;
+      return pool_row<16>(acc, n, dst, width);
     default:
-      break;
-  }
-  for (int x = 0; x < width; ++x) {
-    std::uint8_t any = 0;
-    for (int sx = x * f; sx < std::min(n, x * f + f); ++sx) any |= acc[sx];
-    dst[x] = any != 0 ? 255 : 0;
+      return pool_span(acc, n, f, dst, 0, width);
   }
 }
 
