@@ -115,15 +115,18 @@ void RenderTerrain::build_max_levels() {
   }
 }
 
-double RenderTerrain::local_lipschitz_step(const Eigen::Vector2d& xy, double clearance,
-                                           double climb) const {
-  if (max_levels_.empty()) return 0.0;
-  const MaxLevel& lv = max_levels_.back();  // the finest
+std::optional<RenderTerrain::Cell> RenderTerrain::cell_at(const Eigen::Vector2d& xy) const {
   const double gx = xy.x() * inv_spacing_ + half_;
   const double gy = xy.y() * inv_spacing_ + half_;
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < size_ - 1 && gy < size_ - 1)) return 0.0;
-  const int bi = static_cast<int>(gx) / lv.cells;
-  const int bj = static_cast<int>(gy) / lv.cells;
+  if (!(gx >= 0.0 && gy >= 0.0 && gx < size_ - 1 && gy < size_ - 1)) return std::nullopt;
+  return Cell{static_cast<int>(gx), static_cast<int>(gy)};
+}
+
+double RenderTerrain::local_lipschitz_step(Cell cell, double clearance, double climb) const {
+  if (max_levels_.empty()) return 0.0;
+  const MaxLevel& lv = max_levels_.back();  // the finest
+  const int bi = cell.i / lv.cells;
+  const int bj = cell.j / lv.cells;
   const double slope = lv.slope[static_cast<std::size_t>(bj) * lv.nb + bi];
   // One block length in the map keeps the ray among the neighbours; a unit step in t moves
   // the map point by at most |d| R / (R - z) < 1.001 at the altitudes rendered.
@@ -132,15 +135,12 @@ double RenderTerrain::local_lipschitz_step(const Eigen::Vector2d& xy, double cle
 }
 
 double RenderTerrain::block_step(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t,
-                                 const Eigen::Vector2d& xy, double hs, double climb) const {
-  const double gx = xy.x() * inv_spacing_ + half_;
-  const double gy = xy.y() * inv_spacing_ + half_;
-  if (!(gx >= 0.0 && gy >= 0.0 && gx < size_ - 1 && gy < size_ - 1)) return 0.0;
-  const Eigen::Vector3d p = o + t * d;
+                                 const Eigen::Vector3d& p, Cell cell, double hs,
+                                 double climb) const {
   const double den = radius_ - p.z();
   for (const MaxLevel& lv : max_levels_) {
-    const int bi = static_cast<int>(gx) / lv.cells;
-    const int bj = static_cast<int>(gy) / lv.cells;
+    const int bi = cell.i / lv.cells;
+    const int bj = cell.j / lv.cells;
     const double above = hs - lv.max[static_cast<std::size_t>(bj) * lv.nb + bi];
     if (!(above > 0.0)) continue;  // try the finer level
     // Map coordinate m(t) = (o + t d).xy R / (R - o.z - t d.z): moving toward the block edge
@@ -251,9 +251,11 @@ std::optional<double> RenderTerrain::intersect(const Eigen::Vector3d& o, const E
     const double closing = max_slope_ + std::max(0.0, -climb);
     // Relative precision 0.3 % of the distance at least: below a pixel's footprint for a
     // 1 km DTM seen from a few km, and it bounds the step count over 200 km to a few hundred.
-    const double step = std::max({clearance / closing, std::max(min_step, 3e-3 * t),
-                                  local_lipschitz_step(xy, clearance, climb),
-                                  block_step(o, d, t, xy, hs, climb) + 1e-3 * spacing_});
+    double step = std::max(clearance / closing, std::max(min_step, 3e-3 * t));
+    if (const auto cell = cell_at(xy)) {
+      step = std::max({step, local_lipschitz_step(*cell, clearance, climb),
+                       block_step(o, d, t, p, *cell, hs, climb) + 1e-3 * spacing_});
+    }
     t_prev = t;
     t += step;
   }

@@ -85,14 +85,19 @@ class RenderTerrain {
   };
   std::vector<MaxLevel> max_levels_;  // coarse first
   void build_max_levels();
-  // The Lipschitz step with the steepest slope near the ray's position (the finest level's
-  // block and its neighbours), capped so that the step stays among them; 0 outside the grid.
-  double local_lipschitz_step(const Eigen::Vector2d& xy, double clearance, double climb) const;
-  // The longest step from t that provably stays above the terrain: inside the largest block
-  // whose maximum the ray clears, up to where it leaves the block or descends to the maximum.
-  // 0 when no block helps.
+  // The grid cell (i, j) holding map coordinates xy; nullopt outside the grid.
+  struct Cell {
+    int i = 0, j = 0;
+  };
+  std::optional<Cell> cell_at(const Eigen::Vector2d& xy) const;
+  // The Lipschitz step with the steepest slope near the ray's position in `cell` (the finest
+  // level's block and its neighbours), capped so that the step stays among them.
+  double local_lipschitz_step(Cell cell, double clearance, double climb) const;
+  // The longest step from t (the ray at p = o + t d, in `cell`) that provably stays above the
+  // terrain: inside the largest block whose maximum the ray clears, up to where it leaves the
+  // block or descends to the maximum. 0 when no block helps.
   double block_step(const Eigen::Vector3d& o, const Eigen::Vector3d& d, double t,
-                    const Eigen::Vector2d& xy, double hs, double climb) const;
+                    const Eigen::Vector3d& p, Cell cell, double hs, double climb) const;
 };
 
 }  // namespace aotrack::sim
