@@ -94,14 +94,19 @@ double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::Pixel
     }
   }
   if (n < 16) return -1.0;
-  return (histogram_quantile(hist, n, 0.9) - histogram_quantile(hist, n, 0.1)) / 2.563;
+  return (histogram_quantile(hist, n, 0.75) - histogram_quantile(hist, n, 0.25)) / 1.349;
 }
 
 int local_range(const cv::Mat& image, const cv::Mat& valid, int x, int y, int r) {
-  const int x0 = std::max(0, x - r);
-  const int x1 = std::min(image.cols - 1, x + r);
-  const int y0 = std::max(0, y - r);
-  const int y1 = std::min(image.rows - 1, y + r);
+  return range_in(image, valid, cv::Rect(x - r, y - r, 2 * r + 1, 2 * r + 1));
+}
+
+int range_in(const cv::Mat& image, const cv::Mat& valid, const cv::Rect& window) {
+  const cv::Rect w = window & cv::Rect(0, 0, image.cols, image.rows);
+  const int x0 = w.x;
+  const int x1 = w.x + w.width - 1;
+  const int y0 = w.y;
+  const int y1 = w.y + w.height - 1;
   int lo = 256;
   int hi = -1;
   for (int yy = y0; yy <= y1; ++yy) {

@@ -26,7 +26,8 @@ core::Detection detection_from_blob(const Blob& b, const core::CameraModel& came
 // An empty mask contains nothing.
 bool in_mask(const cv::Mat& mask, const core::Detection& d);
 
-// Robust spread (Q90 - Q10) / 2.563 [DN] of `image` over the ring between `gap` and
+// Robust spread (Q75 - Q25) / 1.349 [DN] (a Gaussian's sigma; a quarter of the ring may be
+// something else, such as the edge of a cloud strip next to an aircraft) of `image` over the ring between `gap` and
 // gap + width px outside a box, counting only pixels where `valid` is non-zero (all when
 // empty); negative when fewer than 16 pixels qualify. `hist` is a caller-owned scratch.
 double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box, int gap,
@@ -35,6 +36,8 @@ double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::Pixel
 // max - min [DN] of `image` over the (2r+1)^2 window centred on (x, y), clipped to the frame,
 // counting only pixels where `valid` is non-zero (all when empty); 0 when none qualifies.
 int local_range(const cv::Mat& image, const cv::Mat& valid, int x, int y, int r);
+// The same over a window, clipped to the frame.
+int range_in(const cv::Mat& image, const cv::Mat& valid, const cv::Rect& window);
 
 // The full-width band of rows of a CV_8U mask that hold a non-zero pixel; empty when none.
 cv::Rect nonzero_rows(const cv::Mat& mask);

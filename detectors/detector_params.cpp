@@ -69,6 +69,8 @@ std::vector<std::string> MorphologicalParams::validate() const {
   c.range("clutter_gap_px", clutter_gap_px, 0, 50);
   c.range("clutter_ring_px", clutter_ring_px, 1, 100);
   if (max_size_factor != 0) c.range("max_size_factor", max_size_factor, 1, 100);
+  c.range("min_peak_fraction", min_peak_fraction, 0, 1);
+  c.range("isolation_margin_px", isolation_margin_px, 1, 50);
   if (strips != 0) c.range("strips", strips, 1, 256);
   c.noise("noise", noise);
   c.blobs("blobs", blobs);

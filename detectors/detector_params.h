@@ -9,10 +9,14 @@
 
 namespace aotrack::detectors {
 
-enum class ElementShape { kRect, kEllipse, kCross };
+enum class ElementShape { kRect, kEllipse, kCross, kLinePair };
 
 // A structuring element. Odd sizes only (anchor at the centre). Rectangles are separable and
 // fast (~2 ms per 8 MP pass here); ellipses and crosses are ~6x slower in OpenCV.
+// kLinePair is a point-target element for the top-hats (StripMorphology::apply_line_pair): a
+// horizontal line of width_px and a vertical line of height_px, the response being the smaller
+// of the two top-hats, so that strips and edges long in either direction give none; it costs
+// what the rectangle costs (the same two 1-D passes per operation).
 struct StructuringElement {
   ElementShape shape = ElementShape::kRect;
   int width_px = 15;   // 3..63, odd
@@ -47,14 +51,18 @@ struct BlobParams {
 };
 
 struct MorphologicalParams {
-  StructuringElement close_element;  // black top-hat: close(I) - I, dark objects
-  StructuringElement open_element;   // white top-hat: I - open(I), bright objects
+  // Black top-hat close(I) - I (dark objects) and white top-hat I - open(I) (bright objects).
+  // The line pair keeps cloud strips and the sky gaps between them, thinner than the element
+  // in one direction only, out of the response (a rectangle passes them: an aircraft flying
+  // between strips was lost in its tile's clutter).
+  StructuringElement close_element{ElementShape::kLinePair, 15, 15};
+  StructuringElement open_element{ElementShape::kLinePair, 15, 15};
   bool detect_dark = true;
   bool detect_bright = true;
   int sky_margin_px = 6;  // the sky mask is eroded by this before use; 0..200
   // Local clutter test: the image in a ring around each blob (from clutter_gap_px to
   // clutter_gap_px + clutter_ring_px outside its box, searched pixels only) has a robust spread
-  // s = (Q90 - Q10) / 2.563; the blob is kept only if its contrast >= min_clutter_ratio * s.
+  // s = (Q75 - Q25) / 1.349; the blob is kept only if its contrast >= min_clutter_ratio * s.
   // Rejects cloud protrusions and edge fragments, which sit next to large grey-level steps.
   // 0 turns it off. 0..100; gap 0..50; ring 1..100.
   double min_clutter_ratio = 3.0;
@@ -68,6 +76,13 @@ struct MorphologicalParams {
   // close range (15 px element, factor 2: 30 px, an 11 m wingspan at ~1 km with the 8 MP
   // camera), where the differencing detector sees it. 0 turns it off; 1..100.
   double max_size_factor = 2.0;
+  // Isolation test: a compact object's top-hat peak is most of the image's grey-level range
+  // (max - min) over its box grown by isolation_margin_px, while a piece of a larger structure
+  // (a cloud's protrusion or wisp, the rim of a gap between strips) responds with a part of
+  // the range that structure spans there. A group is kept only if its contrast >=
+  // min_peak_fraction x that range (searched pixels only). 0 turns it off; 0..1; margin 1..50.
+  double min_peak_fraction = 0.6;
+  int isolation_margin_px = 3;
   // Row strips for the strip-parallel morphology; 0 = one per ~128 rows. 1..256 or 0.
   int strips = 0;
   TileNoiseParams noise;

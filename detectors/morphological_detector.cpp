@@ -36,12 +36,31 @@ cv::Rect mixed_rows(const cv::Mat& mask, int margin) {
   return {0, y0, mask.cols, y1 - y0};
 }
 
+std::array<cv::Mat, 2> line_pair(const StructuringElement& e) {
+  if (e.shape != ElementShape::kLinePair) return {};
+  return {cv::getStructuringElement(cv::MORPH_RECT, cv::Size(e.width_px, 1)),
+          cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, e.height_px))};
+}
+
+// The top-hat `op` of `image` with an element or, when `lines` is set, its line pair.
+void top_hat(StripMorphology& morph, const cv::Mat& image, cv::Mat& dst, int op,
+             const cv::Mat& kernel, const std::array<cv::Mat, 2>& lines, int strips,
+             const cv::Rect& region) {
+  if (lines[0].empty()) {
+    morph.apply(image, dst, op, kernel, strips, region);
+  } else {
+    morph.apply_line_pair(image, dst, op, lines[0], lines[1], strips, region);
+  }
+}
+
 }  // namespace
 
 MorphologicalDetector::MorphologicalDetector(const MorphologicalParams& params)
     : params_(params),
       close_kernel_(make_structuring_element(params.close_element)),
-      open_kernel_(make_structuring_element(params.open_element)) {
+      open_kernel_(make_structuring_element(params.open_element)),
+      close_lines_(line_pair(params.close_element)),
+      open_lines_(line_pair(params.open_element)) {
   if (params.sky_margin_px > 0) {
     const int s = 2 * params.sky_margin_px + 1;
     margin_kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(s, s));
@@ -101,7 +120,8 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
   if (!region.empty()) {
     const int strips = strip_count(params_.strips, region.height);
     if (params_.detect_dark) {
-      st.morph.apply(image, st.black, cv::MORPH_BLACKHAT, close_kernel_, strips, region);
+      top_hat(st.morph, image, st.black, cv::MORPH_BLACKHAT, close_kernel_, close_lines_, strips,
+              region);
       cv::Mat b = st.black(region);
       cv::bitwise_and(b, st.valid(region), b);
       st.noise_black.estimate(st.black, st.valid, cv::Mat(), region, params_.noise,
@@ -110,7 +130,8 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
       report.dark = st.blobs.counts();
     }
     if (params_.detect_bright) {
-      st.morph.apply(image, st.white, cv::MORPH_TOPHAT, open_kernel_, strips, region);
+      top_hat(st.morph, image, st.white, cv::MORPH_TOPHAT, open_kernel_, open_lines_, strips,
+              region);
       cv::Mat w = st.white(region);
       cv::bitwise_and(w, st.valid(region), w);
       st.noise_white.estimate(st.white, st.valid, cv::Mat(), region, params_.noise,
@@ -139,6 +160,14 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
       if (b.box.width > params_.max_size_factor * k.cols ||
           b.box.height > params_.max_size_factor * k.rows) {
         ++report.rejected_size;
+        continue;
+      }
+    }
+    if (params_.min_peak_fraction > 0) {
+      const int g = params_.isolation_margin_px;
+      const cv::Rect window(b.box.x - g, b.box.y - g, b.box.width + 2 * g, b.box.height + 2 * g);
+      if (d.contrast < params_.min_peak_fraction * range_in(image, st.valid, window)) {
+        ++report.rejected_isolation;
         continue;
       }
     }

@@ -47,6 +47,7 @@ struct MorphologicalReport {
   int removed_by_flare_mask = 0;  // groups whose peak or centroid lies in the flare mask
   int rejected_clutter = 0;       // groups failing the local clutter test
   int rejected_size = 0;          // groups much larger than the element (max_size_factor)
+  int rejected_isolation = 0;     // groups failing the isolation test (min_peak_fraction)
   int detections = 0;
 };
 
@@ -82,8 +83,11 @@ class MorphologicalDetector {
 
  private:
   MorphologicalParams params_;
-  cv::Mat close_kernel_;
+  cv::Mat close_kernel_;  // the element (for a line pair: its extent, for the size tests)
   cv::Mat open_kernel_;
+  // A line pair's two lines (horizontal, vertical); empty for the other shapes.
+  std::array<cv::Mat, 2> close_lines_;
+  std::array<cv::Mat, 2> open_lines_;
   cv::Mat margin_kernel_;
 };
 

@@ -34,49 +34,150 @@ cv::Mat make_structuring_element(const StructuringElement& e) {
   int shape = cv::MORPH_RECT;
   if (e.shape == ElementShape::kEllipse) shape = cv::MORPH_ELLIPSE;
   if (e.shape == ElementShape::kCross) shape = cv::MORPH_CROSS;
+  // A line pair's extent is that of the rectangle (its two lines are built by the user).
   return cv::getStructuringElement(shape, cv::Size(e.width_px, e.height_px));
 }
 
-void StripMorphology::apply(const cv::Mat& src, cv::Mat& dst, int op, const cv::Mat& kernel,
-                            int strips, const cv::Rect& region_in) {
+namespace {
+
+// The closing or opening (inner then outer operation) of strip `out` of `src`, computed on the
+// strip grown by the kernel's half-size: the grown ROI is read with its surroundings, so its
+// inner result next to the strip is exactly the whole image's; only the halo pixels of the
+// outer result see the buffer's edge, and they are dropped. Returns the strip's rows of it.
+cv::Mat compound_strip(int op, const cv::Mat& src, const cv::Rect& out, const cv::Mat& kernel,
+                       cv::Mat& inner, cv::Mat& outer) {
   const cv::Rect image(0, 0, src.cols, src.rows);
-  const cv::Rect region = region_in & image;
+  const int hx = kernel.cols / 2;
+  const int hy = kernel.rows / 2;
+  const cv::Rect grown =
+      cv::Rect(out.x - hx, out.y - hy, out.width + 2 * hx, out.height + 2 * hy) & image;
+  basic(inner_op(op), src(grown), inner, kernel);
+  basic(outer_op(op), inner, outer, kernel);
+  return outer(cv::Rect(out.x - grown.x, out.y - grown.y, out.width, out.height));
+}
+
+// Grey-level dilation (max) or erosion (min) along the columns over rows [y - r, y + r], clipped
+// to the matrix's rows: cv::dilate / cv::erode with a 1 x (2r + 1) rectangle on `src` taken
+// alone (OpenCV's default border, which never wins). OpenCV runs that element ~3.5x slower
+// than a 15 x 1 one; here it is a sparse table of log2(P) whole-row max/min passes (P the
+// largest power of two <= 2r + 1, so that two windows of P rows cover 2r + 1), one pass joining
+// two of its rows for each inner row, and the r edge rows at each end row by row; the edge rows
+// are left unset at an end where `edge` is false (a strip's halo, where they are not used).
+void column_extremum(bool dilate, const cv::Mat& src, cv::Mat& dst, int r, cv::Mat& table,
+                     cv::Mat& spare, bool top_edge, bool bottom_edge) {
+  auto join = [dilate](const cv::Mat& a, const cv::Mat& b, cv::Mat out) {
+    if (dilate) {
+      cv::max(a, b, out);
+    } else {
+      cv::min(a, b, out);
+    }
+  };
+  const int h = src.rows;
+  dst.create(src.size(), src.type());
+  const int n = h - 2 * r;  // rows whose whole window lies inside
+  if (n > 0) {
+    int p = 1;
+    while (2 * p <= 2 * r + 1) p *= 2;
+    // table(y) = extremum over rows [y, y + q - 1], valid for y <= h - q.
+    cv::Mat level = src;
+    for (int q = 1; q < p; q *= 2) {
+      spare.create(src.size(), src.type());
+      join(level.rowRange(0, h - 2 * q + 1), level.rowRange(q, h - q + 1),
+           spare.rowRange(0, h - 2 * q + 1));
+      level = spare;
+      std::swap(table, spare);
+    }
+    join(level.rowRange(0, n), level.rowRange(2 * r - p + 1, 2 * r - p + 1 + n),
+         dst.rowRange(r, r + n));
+  }
+  for (int y = 0; y < h; ++y) {
+    if (n > 0 && y == 0 && !top_edge) y = r;
+    if (n > 0 && y == r) y = bottom_edge ? r + n : h;
+    if (y >= h) break;
+    const int a = std::max(0, y - r);
+    const int b = std::min(h - 1, y + r);
+    cv::Mat row = dst.row(y);
+    src.row(a).copyTo(row);
+    for (int k = a + 1; k <= b; ++k) join(row, src.row(k), row);
+  }
+}
+
+// The row strip i of n of a region.
+cv::Rect strip_of(const cv::Rect& region, int i, int n) {
+  const int a = region.y + static_cast<int>(static_cast<long long>(region.height) * i / n);
+  const int b = region.y + static_cast<int>(static_cast<long long>(region.height) * (i + 1) / n);
+  return {region.x, a, region.width, b - a};
+}
+
+}  // namespace
+
+int StripMorphology::prepare(const cv::Mat& src, cv::Mat& dst, const cv::Rect& region,
+                             int strips) {
   if (dst.size() != src.size() || dst.type() != src.type()) {
     dst.create(src.size(), src.type());
     dst.setTo(0);
   }
-  if (region.empty()) return;
+  if (region.empty()) return 0;
   const int n = std::clamp(strips, 1, region.height);
   if (static_cast<int>(buffers_.size()) < n) buffers_.resize(static_cast<std::size_t>(n));
-  const int hx = kernel.cols / 2;
-  const int hy = kernel.rows / 2;
+  return n;
+}
 
+void StripMorphology::apply(const cv::Mat& src, cv::Mat& dst, int op, const cv::Mat& kernel,
+                            int strips, const cv::Rect& region_in) {
+  const cv::Rect region = region_in & cv::Rect(0, 0, src.cols, src.rows);
+  const int n = prepare(src, dst, region, strips);
   oneapi::tbb::parallel_for(0, n, [&](int i) {
-    const int a = region.y + static_cast<int>(static_cast<long long>(region.height) * i / n);
-    const int b = region.y + static_cast<int>(static_cast<long long>(region.height) * (i + 1) / n);
-    const cv::Rect out(region.x, a, region.width, b - a);
+    const cv::Rect out = strip_of(region, i, n);
     cv::Mat d = dst(out);
     if (!is_compound(op)) {
       basic(op, src(out), d, kernel);
       return;
     }
-    // The inner operation on the strip grown by the halo: its rows and columns next to the
-    // strip are exactly those of the whole-image inner result, because the grown ROI is read
-    // with its surroundings. The outer operation then runs on that standalone buffer; only its
-    // halo pixels see the buffer's edge, and they are dropped.
-    const cv::Rect grown =
-        cv::Rect(out.x - hx, out.y - hy, out.width + 2 * hx, out.height + 2 * hy) & image;
     StripBuffers& buf = buffers_[static_cast<std::size_t>(i)];
-    basic(inner_op(op), src(grown), buf.inner, kernel);
-    basic(outer_op(op), buf.inner, buf.outer, kernel);
-    const cv::Mat kept = buf.outer(cv::Rect(out.x - grown.x, out.y - grown.y, out.width,
-                                            out.height));
+    const cv::Mat kept = compound_strip(op, src, out, kernel, buf.inner, buf.outer);
     if (op == cv::MORPH_TOPHAT) {
       cv::subtract(src(out), kept, d);
     } else if (op == cv::MORPH_BLACKHAT) {
       cv::subtract(kept, src(out), d);
     } else {
       kept.copyTo(d);
+    }
+  });
+}
+
+void StripMorphology::apply_line_pair(const cv::Mat& src, cv::Mat& dst, int op,
+                                      const cv::Mat& horizontal, const cv::Mat& vertical,
+                                      int strips, const cv::Rect& region_in) {
+  CV_Assert(op == cv::MORPH_TOPHAT || op == cv::MORPH_BLACKHAT);
+  CV_Assert(vertical.cols == 1 && cv::countNonZero(vertical) == vertical.rows);
+  const cv::Rect image(0, 0, src.cols, src.rows);
+  const cv::Rect region = region_in & image;
+  const int n = prepare(src, dst, region, strips);
+  oneapi::tbb::parallel_for(0, n, [&](int i) {
+    const cv::Rect out = strip_of(region, i, n);
+    cv::Mat d = dst(out);
+    StripBuffers& buf = buffers_[static_cast<std::size_t>(i)];
+    const cv::Mat h = compound_strip(op, src, out, horizontal, buf.inner, buf.outer);
+    // The vertical line on the strip grown by twice its half-height, taken alone: its inner
+    // result is exact but for the outer half-height rows, which the outer operation of the
+    // strip's rows does not reach.
+    const int hy = vertical.rows / 2;
+    const cv::Rect grown =
+        cv::Rect(out.x, out.y - 2 * hy, out.width, out.height + 4 * hy) & image;
+    const bool dilate_first = inner_op(op) == cv::MORPH_DILATE;
+    const bool top = grown.y == 0;
+    const bool bottom = grown.y + grown.height == image.height;
+    column_extremum(dilate_first, src(grown), buf.inner, hy, buf.table, buf.spare, top, bottom);
+    column_extremum(!dilate_first, buf.inner, buf.second, hy, buf.table, buf.spare, top, bottom);
+    const cv::Mat v =
+        buf.second(cv::Rect(0, out.y - grown.y, out.width, out.height));
+    if (op == cv::MORPH_TOPHAT) {
+      cv::max(h, v, buf.combined);
+      cv::subtract(src(out), buf.combined, d);
+    } else {
+      cv::min(h, v, buf.combined);
+      cv::subtract(buf.combined, src(out), d);
     }
   });
 }

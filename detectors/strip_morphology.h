@@ -33,12 +33,28 @@ class StripMorphology {
   void apply(const cv::Mat& src, cv::Mat& dst, int op, const cv::Mat& kernel, int strips) {
     apply(src, dst, op, kernel, strips, cv::Rect(0, 0, src.cols, src.rows));
   }
+  // Point-target top-hats from a pair of line elements (op cv::MORPH_TOPHAT or
+  // MORPH_BLACKHAT; `horizontal` is w x 1, `vertical` 1 x h):
+  //   white = I - max(open_h(I), open_v(I)) = min(tophat_h, tophat_v)
+  //   black = min(close_h(I), close_v(I)) - I = min(blackhat_h, blackhat_v)
+  // An object narrower than both lines responds in both; a strip or an edge long in one
+  // direction passes the line along it unchanged and gives no response. Bit-identical to
+  // that composition of whole-image cv::morphologyEx calls.
+  void apply_line_pair(const cv::Mat& src, cv::Mat& dst, int op, const cv::Mat& horizontal,
+                       const cv::Mat& vertical, int strips, const cv::Rect& region);
 
  private:
   struct StripBuffers {
     cv::Mat inner;  // the inner operation on the strip with its halo
-    cv::Mat outer;  // the outer operation on that
+    cv::Mat outer;   // the outer operation on that
+    cv::Mat second;    // the outer operation with the second element of a pair
+    cv::Mat combined;  // the pair's minimum or maximum
+    cv::Mat table;     // the vertical line's sparse table, and its spare level
+    cv::Mat spare;
   };
+  // dst (re)allocated to the source's size and type; the strip count for the region (0 when
+  // it is empty), with a buffer for each strip.
+  int prepare(const cv::Mat& src, cv::Mat& dst, const cv::Rect& region, int strips);
   std::vector<StripBuffers> buffers_;
 };
 

@@ -94,7 +94,11 @@ TEST(MorphologicalDetector, DetectionRateAgainstRangeAndFalseDetectionsInClearSk
   }
   std::printf("false detections per frame (clear sky): %.3f\n",
               static_cast<double>(false_total) / frames);
-  for (double r : {1000.0, 2000.0, 3000.0, 4000.0}) EXPECT_GE(rate[r], 0.95) << r;
+  for (double r : {2000.0, 3000.0, 4000.0}) EXPECT_GE(rate[r], 0.95) << r;
+  // At 1 km the aircraft (21 px) is larger than the element's lines in both directions at
+  // some headings; the line pair then sees only its parts (the differencing detector is meant
+  // for it at that size).
+  EXPECT_GE(rate[1000], 0.85);
   EXPECT_LE(static_cast<double>(false_total) / frames, 0.25);
   // The rate falls with range: far targets are smaller than a pixel and fade into the haze.
   EXPECT_LT(rate[10000], rate[2000]);
@@ -123,6 +127,86 @@ TEST(MorphologicalDetector, CloudEdgesGiveFewFalseDetections) {
   // Small cloudlets next to the clouds remain (they are blobs of the element's size); the
   // clutter ring removes the protrusions and edge fragments.
   EXPECT_LE(static_cast<double>(false_total) / frames, 4.0);
+}
+
+// Thin horizontal cloud strips (bright, soft-edged, wavy) with sky gaps between them, and
+// distant aircraft in the gaps. The strips and the gaps are thinner than the element, so a
+// rectangle's top-hats respond along them; the line pair does not, and the isolation test
+// drops what is left of the strips' ends and wisps.
+void draw_strips(cv::Mat& img, cv::RNG& rng, std::vector<int>& gap_rows) {
+  int y = 30;
+  while (y < img.rows - 40) {
+    const double thick = rng.uniform(5.0, 13.0);
+    const double bright = rng.uniform(50.0, 90.0);
+    const int x0 = rng.uniform(-100, 200);
+    const int x1 = rng.uniform(img.cols - 200, img.cols + 100);
+    const double wave = rng.uniform(0.01, 0.03);
+    for (int x = std::max(0, x0); x < std::min(img.cols, x1); ++x) {
+      const double c = y + 3.0 * std::sin(wave * x);
+      const double t = thick * (0.7 + 0.3 * std::sin(0.013 * x + y));
+      for (int yy = static_cast<int>(c - t); yy <= static_cast<int>(c + t); ++yy) {
+        if (yy < 0 || yy >= img.rows) continue;
+        const double a = std::max(0.0, 1.0 - std::abs(yy - c) / t);
+        img.at<float>(yy, x) += static_cast<float>(bright * std::min(1.0, 2.0 * a));
+      }
+    }
+    // Alternately a narrow gap (narrower than the element) and a wide one with an aircraft.
+    const bool wide = gap_rows.size() % 2 == 0;
+    const int gap = wide ? rng.uniform(22, 34) : rng.uniform(5, 11);
+    gap_rows.push_back(wide ? y + static_cast<int>(thick) + gap / 2 : -1);
+    y += static_cast<int>(2 * thick) + gap;
+  }
+}
+
+TEST(MorphologicalDetector, AircraftBetweenThinCloudStripsAreDetected) {
+  MorphologicalParams rect_params;
+  rect_params.close_element = rect_params.open_element = {ElementShape::kRect, 15, 15};
+  int hits = 0;
+  int hits_rect = 0;
+  int total = 0;
+  int false_total = 0;
+  const int frames = 6;
+  for (int f = 0; f < frames; ++f) {
+    SceneSpec s;
+    s.seed = 900 + static_cast<unsigned>(f);
+    cv::Mat img;
+    cv::Mat sky;
+    test::draw_background(s, img, sky);
+    cv::RNG rng(s.seed);
+    std::vector<int> gaps;
+    draw_strips(img, rng, gaps);
+    std::vector<cv::Point2d> truth;
+    for (const int row : gaps) {
+      if (row < 0) continue;
+      const cv::Point2d p(rng.uniform(60.0, s.width - 60.0), row);
+      const double range = rng.uniform(1500.0, 3000.0);
+      const double bg = img.at<float>(static_cast<int>(p.y), static_cast<int>(p.x));
+      test::draw_aircraft(img, p, test::span_px_at(range), bg - test::contrast_at(range, 60.0),
+                          rng.uniform(-0.3, 0.3));
+      truth.push_back(p);
+    }
+    const cv::Mat frame = test::finish_frame(img, s.noise_sigma_dn, s.seed);
+    const core::CameraModel cam = camera_for(frame.cols, frame.rows);
+    MorphologicalState st;
+    std::vector<core::Detection> dets;
+    std::vector<core::Detection> dets_rect;
+    ASSERT_TRUE(MorphologicalDetector{MorphologicalParams{}}
+                    .detect(frame, cv::Mat(), cv::Mat(), cam, st, dets)
+                    .ok());
+    ASSERT_TRUE(MorphologicalDetector{rect_params}
+                    .detect(frame, cv::Mat(), cv::Mat(), cam, st, dets_rect)
+                    .ok());
+    for (const auto& p : truth) {
+      hits += found(dets, p, 5.0) ? 1 : 0;
+      hits_rect += found(dets_rect, p, 5.0) ? 1 : 0;
+      ++total;
+    }
+    false_total += count_far_from(dets, truth, 5.0);
+  }
+  std::printf("between strips: detected %d of %d (rectangle element: %d); false per frame %.2f\n",
+              hits, total, hits_rect, static_cast<double>(false_total) / frames);
+  EXPECT_GE(hits, 0.9 * total);
+  EXPECT_LE(static_cast<double>(false_total) / frames, 1.0);
 }
 
 TEST(MorphologicalDetector, SearchesOnlyTheSkyAboveTexturedTerrain) {

@@ -80,6 +80,52 @@ TEST(StripMorphology, RegionEqualsWholeImageResultInsideAndLeavesTheRestAlone) {
   }
 }
 
+TEST(StripMorphology, LinePairEqualsTheCompositionOfSerialCalls) {
+  const cv::Mat img = test_frame(331, 257, 5);
+  for (const auto& [w, h] : {std::pair{15, 15}, std::pair{9, 21}, std::pair{3, 3}}) {
+    const cv::Mat hk = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(w, 1));
+    const cv::Mat vk = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, h));
+    cv::Mat ref_b;
+    cv::min(reference(img, cv::MORPH_CLOSE, hk), reference(img, cv::MORPH_CLOSE, vk), ref_b);
+    ref_b -= img;
+    cv::Mat ref_w;
+    cv::max(reference(img, cv::MORPH_OPEN, hk), reference(img, cv::MORPH_OPEN, vk), ref_w);
+    ref_w = img - ref_w;
+    StripMorphology sm;
+    for (int strips : {1, 3, 16, 257}) {
+      for (const cv::Rect r : {cv::Rect(0, 0, img.cols, img.rows), cv::Rect(20, 40, 200, 77)}) {
+        cv::Mat b(img.size(), CV_8UC1, cv::Scalar(77));
+        cv::Mat wt(img.size(), CV_8UC1, cv::Scalar(77));
+        sm.apply_line_pair(img, b, cv::MORPH_BLACKHAT, hk, vk, strips, r);
+        sm.apply_line_pair(img, wt, cv::MORPH_TOPHAT, hk, vk, strips, r);
+        EXPECT_EQ(count_diff(b, ref_b, r), 0) << w << "x" << h << " strips " << strips;
+        EXPECT_EQ(count_diff(wt, ref_w, r), 0) << w << "x" << h << " strips " << strips;
+        cv::Mat outside = (b != 77);
+        outside(r).setTo(0);
+        EXPECT_EQ(cv::countNonZero(outside), 0) << "pixels outside the region were written";
+      }
+    }
+  }
+  // A horizontal strip thinner than the element gives the rectangle's top-hat a response along
+  // its length and the line pair's none; a dot gives both the same.
+  cv::Mat scene(64, 96, CV_8UC1, cv::Scalar(100));
+  scene.rowRange(20, 24).setTo(180);
+  scene.at<std::uint8_t>(45, 48) = 160;
+  const cv::Mat rect = make_structuring_element({ElementShape::kRect, 15, 15});
+  StripMorphology sm;
+  cv::Mat by_rect;
+  cv::Mat by_lines;
+  sm.apply(scene, by_rect, cv::MORPH_TOPHAT, rect, 2);
+  sm.apply_line_pair(scene, by_lines, cv::MORPH_TOPHAT,
+                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(15, 1)),
+                     cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, 15)), 2,
+                     cv::Rect(0, 0, scene.cols, scene.rows));
+  EXPECT_EQ(by_rect.at<std::uint8_t>(21, 48), 80);
+  EXPECT_EQ(by_lines.at<std::uint8_t>(21, 48), 0);
+  EXPECT_EQ(by_rect.at<std::uint8_t>(45, 48), 60);
+  EXPECT_EQ(by_lines.at<std::uint8_t>(45, 48), 60);
+}
+
 TEST(StripMorphology, FullSizeFrameTwoThreadsBitIdentical) {
   // One 8 MP-class frame at the AOT size under a 2-thread arena (the daemon's configuration).
   const cv::Mat img = test_frame(2448, 2048, 3);
