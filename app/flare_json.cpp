@@ -15,6 +15,9 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
   j["converged"] = r.converged;
   j["iterations"] = r.iterations;
   j["widened_search"] = r.widened;
+  j["searched"] = r.searched;
+  j["sun_outside_fov_deg"] =
+      r.sun_outside_fov_deg ? nlohmann::json(*r.sun_outside_fov_deg) : nlohmann::json();
   j["window_width_px"] = r.window_width_px;
   j["principal_point"] = {r.principal_point_px.x(), r.principal_point_px.y()};
   j["sun_px"] = r.sun_px ? nlohmann::json{r.sun_px->x(), r.sun_px->y()} : nlohmann::json();

@@ -1,5 +1,7 @@
 #include "core/camera.h"
 
+#include <algorithm>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <sstream>
@@ -128,6 +130,25 @@ Projection CameraModel::project(const Eigen::Vector3d& d) const {
 
 double alpha_of_pixel(const Eigen::Vector2d& uv, double cx, double cy) {
   return wrap_line_angle(std::atan2(-(uv.y() - cy), uv.x() - cx));
+}
+
+double CameraModel::angle_outside_fov(const Eigen::Vector3d& d_cam) const {
+  const Eigen::Vector3d s = d_cam.normalized();
+  const double off_axis = std::acos(std::clamp(s.z(), -1.0, 1.0));
+  // The azimuth about the axis, in pixel-scaled normalised coordinates (fx x, fy y).
+  const double phi = std::atan2(s.y() * k_.fx, s.x() * k_.fx);
+  const double cphi = std::cos(phi);
+  const double sphi = std::sin(phi);
+  const double x0 = (-0.5 - k_.cx) / k_.fx;
+  const double x1 = (k_.width - 0.5 - k_.cx) / k_.fx;
+  const double y0 = (-0.5 - k_.cy) / k_.fy;
+  const double y1 = (k_.height - 0.5 - k_.cy) / k_.fy;
+  double re = 1e9;  // normalised radius of the border along phi
+  if (cphi > 1e-9) re = std::min(re, x1 / cphi);
+  if (cphi < -1e-9) re = std::min(re, x0 / cphi);
+  if (sphi > 1e-9) re = std::min(re, y1 / sphi);
+  if (sphi < -1e-9) re = std::min(re, y0 / sphi);
+  return off_axis - std::atan(std::max(re, 1e-6));
 }
 
 FlareLine CameraModel::flare_line(const Eigen::Vector3d& d) const {

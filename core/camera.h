@@ -83,6 +83,11 @@ class CameraModel {
   // components (fx x, fy y) of the direction are used instead.
   FlareLine flare_line(const Eigen::Vector3d& d_cam) const;
 
+  // How far [rad] a camera-frame direction lies outside the (pinhole) field of view: its angle
+  // from the optical axis minus the angle from the axis to the image border along the same
+  // azimuth about the axis; <= 0 inside the frame, > pi/2 - (that border angle) behind it.
+  double angle_outside_fov(const Eigen::Vector3d& d_cam) const;
+
   // The largest normalised radius inside the image (corner), used to bound the distortion model.
   double max_normalised_radius() const { return max_r_; }
 

@@ -48,6 +48,13 @@ struct FlareConfig {
   // does and refine from the best; kept when it converges on at least as many candidates.
   // 0 turns it off.
   double sun_search_range_deg = 20.0;
+  // Sun path: a lens makes ghosts only of a sun in or near its field of view. When the frame's
+  // sun lies more than this outside the field of view (CameraModel::angle_outside_fov; behind
+  // the camera is always beyond), the stage searches nothing, declares no flare and reports
+  // `searched = false`: without it, bright cloud blobs on the (meaningless) predicted line of a
+  // sun behind the aircraft were declared flares in level flight, and their masks blinded the
+  // detectors there. 180 searches always. 0..180.
+  double max_sun_outside_fov_deg = 30.0;
 
   // --- verification over time -------------------------------------------------------------------
   double accept_distance_px = 25.0;  // a flare lies at most this far from the final line [px]

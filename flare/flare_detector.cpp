@@ -55,9 +55,25 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
   double alpha0 = 0.0;
   FlareMethod method = FlareMethod::kImage;
   SunHint hint;
+  std::optional<double> outside_deg;
   if (sun) {
     alpha0 = sun->line.alpha_rad;
     method = FlareMethod::kSun;
+    outside_deg = core::rad2deg(camera.angle_outside_fov(sun->dir_cam));
+    if (*outside_deg > cfg_.max_sun_outside_fov_deg) {
+      FlareResult r;
+      r.method = method;
+      r.alpha_rad = r.alpha_initial_rad = core::wrap_line_angle(alpha0);
+      r.principal_point_px = c;
+      r.window_width_px = w;
+      r.searched = false;
+      r.sun_outside_fov_deg = outside_deg;
+      r.mask.width = image.cols;
+      r.mask.height = image.rows;
+      if (verifier != nullptr) verifier->reset();
+      r.time_ms = elapsed_ms(t0);
+      return r;
+    }
     // A sun image farther than ~20 focal lengths (within ~3 deg of 90 deg off axis) is a poor
     // reference for m; the side is enough then.
     if (!sun->image.behind && (sun->image.pixel - c).norm() < 20.0 * k.fx) {
@@ -76,7 +92,10 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
     }
   }
   auto r = refine_from(image, camera, alpha0, method, hint, verifier);
-  if (r) r->time_ms = elapsed_ms(t0);
+  if (r) {
+    r->sun_outside_fov_deg = outside_deg;
+    r->time_ms = elapsed_ms(t0);
+  }
   return r;
 }
 

@@ -83,6 +83,10 @@ struct FlareResult {
   bool converged = false;        // the last update was below alpha_threshold within max_iterations
   int iterations = 0;            // window / candidates / fit passes run (of the kept refinement)
   bool widened = false;          // the sun path's line came from the sweep about the prediction
+  // false: the sun path found the sun too far outside the field of view to make flares
+  // (FlareConfig::max_sun_outside_fov_deg): nothing searched, no flares, an empty mask.
+  bool searched = true;
+  std::optional<double> sun_outside_fov_deg;  // sun path: how far outside the field of view
   double window_width_px = 0.0;  // w used for this image size [px]
   Eigen::Vector2d principal_point_px{0, 0};  // c [px]
   std::optional<Eigen::Vector2d> sun_px;     // the sun's image (predicted or the blob's centre)

@@ -24,21 +24,8 @@ FlareLayout layout_flare(const FlareModel& model, const core::CameraModel& camer
   } else {
     f.sun_px = camera.project_pinhole(s);
   }
-  // Angle from the optical axis to the image border in the sun's direction.
-  const double phi = std::atan2(yn * k.fx, xn * k.fx);  // direction in normalised coordinates
-  const double cphi = std::cos(phi);
-  const double sphi = std::sin(phi);
-  const double x0 = (-0.5 - k.cx) / k.fx;
-  const double x1 = (k.width - 0.5 - k.cx) / k.fx;
-  const double y0 = (-0.5 - k.cy) / k.fy;
-  const double y1 = (k.height - 0.5 - k.cy) / k.fy;
-  double re = 1e9;
-  if (cphi > 1e-9) re = std::min(re, x1 / cphi);
-  if (cphi < -1e-9) re = std::min(re, x0 / cphi);
-  if (sphi > 1e-9) re = std::min(re, y1 / sphi);
-  if (sphi < -1e-9) re = std::min(re, y0 / sphi);
-  const double theta_edge = std::atan(std::max(re, 1e-6));
-  f.outside_rad = f.off_axis_rad - theta_edge;
+  f.outside_rad = camera.angle_outside_fov(s);
+  const double theta_edge = f.off_axis_rad - f.outside_rad;
   if (f.outside_rad <= 0.0) {
     f.ghost_gain = 0.6 + 0.4 * f.off_axis_rad / theta_edge;
   } else if (model.outside_fov_rad > 0.0 && f.outside_rad < model.outside_fov_rad) {

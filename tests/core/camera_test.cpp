@@ -96,6 +96,19 @@ TEST(Camera, AlphaMatchesPixelFormulaProperty) {
   }
 }
 
+TEST(Camera, AngleOutsideTheFieldOfView) {
+  // 90 deg horizontal field of view, 640 x 480: the right border is 45 deg off the axis.
+  const CameraModel cam(Intrinsics::from_hfov(640, 480, deg2rad(90.0)), Eigen::Matrix3d::Identity());
+  const double half_h = std::atan((cam.intrinsics().width * 0.5) / cam.intrinsics().fx);
+  const double half_v = std::atan((cam.intrinsics().height * 0.5) / cam.intrinsics().fy);
+  EXPECT_NEAR(cam.angle_outside_fov({0, 0, 1}), -half_h, 1e-3);  // azimuth 0: toward +x
+  EXPECT_NEAR(cam.angle_outside_fov({std::tan(half_h), 0, 1}), 0.0, 1e-9);
+  EXPECT_NEAR(cam.angle_outside_fov({1, 0, 0}), deg2rad(90.0) - half_h, 1e-9);
+  EXPECT_NEAR(cam.angle_outside_fov({0, -1, 1}), deg2rad(45.0) - half_v, 1e-9);  // up
+  EXPECT_NEAR(cam.angle_outside_fov({0, 0, -1}), deg2rad(180.0) - half_h, 1e-3);  // behind
+  EXPECT_GT(cam.angle_outside_fov({-0.3, 0.2, -1}), deg2rad(90.0));
+}
+
 TEST(Camera, Validation) {
   Intrinsics k;
   EXPECT_NE(k.validate().find("width"), std::string::npos);

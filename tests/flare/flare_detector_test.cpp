@@ -71,6 +71,43 @@ TEST(FlareDetector, SunBasedLineOnTargetConvergesAtOnce) {
   for (const auto& g : s.ghosts) EXPECT_TRUE(r->mask.contains(s.ghost_px(g)));
 }
 
+TEST(FlareDetector, NoSearchWhenTheSunIsFarOutsideTheFieldOfView) {
+  test::SyntheticScene s;
+  s.ghosts = test::ghost_chain();
+  const cv::Mat img = test::render_scene(s);
+  // The same frame, its sun now behind the camera on the same line (as in level flight with
+  // the sun behind the aircraft): a lens makes no ghosts of it, so nothing is declared.
+  flare::SunInCamera behind = test::sun_with_error(s, 0.0);
+  behind.dir_cam = Eigen::Vector3d(-behind.dir_cam.x(), -behind.dir_cam.y(), -0.5).normalized();
+  behind.image = s.camera().project(behind.dir_cam);
+  behind.line = s.camera().flare_line(behind.dir_cam);
+  auto det = make_detector();
+  auto r = det.detect(img, s.camera(), behind, nullptr);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->searched);
+  ASSERT_TRUE(r->sun_outside_fov_deg.has_value());
+  EXPECT_GT(*r->sun_outside_fov_deg, 90.0);
+  EXPECT_TRUE(r->flares.empty());
+  EXPECT_TRUE(r->mask.discs.empty());
+  EXPECT_TRUE(r->candidates.empty());
+  EXPECT_LT(alpha_error_deg(*r, s), 0.01);  // the predicted line is still reported
+  // In the field of view the same ghosts are found; and with the limit at 180 deg always.
+  auto in_view = det.detect(img, s.camera(), test::sun_with_error(s, 0.0), nullptr);
+  ASSERT_TRUE(in_view.ok());
+  EXPECT_TRUE(in_view->searched);
+  EXPECT_LE(*in_view->sun_outside_fov_deg, 30.0);
+  EXPECT_EQ(in_view->flares.size(), s.ghosts.size());
+  FlareConfig always;
+  always.declare_unverified = true;
+  always.max_sun_outside_fov_deg = 180.0;
+  auto det_always = FlareDetector::create(always);
+  ASSERT_TRUE(det_always.ok());
+  auto r_always = det_always->detect(img, s.camera(), behind, nullptr);
+  ASSERT_TRUE(r_always.ok());
+  EXPECT_TRUE(r_always->searched);
+  EXPECT_EQ(r_always->flares.size(), s.ghosts.size());
+}
+
 TEST(FlareDetector, RefinementConvergesFromInitialErrorsOfSeveralDegrees) {
   auto det = make_detector();
   for (double alpha_true : {20.0, 63.0, 101.0, 148.0}) {
