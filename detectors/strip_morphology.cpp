@@ -3,6 +3,8 @@
 #include <oneapi/tbb/parallel_for.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <vector>
 
 namespace aotrack::detectors {
 namespace {
@@ -102,6 +104,58 @@ void column_extremum(bool dilate, const cv::Mat& src, cv::Mat& dst, int r, cv::M
   }
 }
 
+// The same along the rows over columns [x - r, x + r] (cv::dilate / cv::erode with a
+// (2r + 1) x 1 rectangle on `src` taken alone), row by row in two row buffers that stay in the
+// L1 cache: OpenCV's row filter copies each row into a bordered buffer first and is ~3x slower.
+template <bool kDilate>
+void row_extremum_t(const cv::Mat& src, cv::Mat& dst, int r, std::vector<std::uint8_t>& buf_a,
+                    std::vector<std::uint8_t>& buf_b, bool left_edge, bool right_edge) {
+  const auto join = [](std::uint8_t a, std::uint8_t b) {
+    return kDilate ? std::max(a, b) : std::min(a, b);
+  };
+  const int w = src.cols;
+  dst.create(src.size(), src.type());
+  buf_a.resize(static_cast<std::size_t>(w));
+  buf_b.resize(static_cast<std::size_t>(w));
+  const int n = w - 2 * r;  // columns whose whole window lies inside
+  int p = 1;
+  while (2 * p <= 2 * r + 1) p *= 2;
+  const int shift = 2 * r - p + 1;
+  for (int y = 0; y < src.rows; ++y) {
+    const std::uint8_t* __restrict s = src.ptr<std::uint8_t>(y);
+    std::uint8_t* __restrict d = dst.ptr<std::uint8_t>(y);
+    if (n > 0) {
+      const std::uint8_t* level = s;
+      for (int q = 1; q < p; q *= 2) {
+        std::uint8_t* __restrict next = level == buf_a.data() ? buf_b.data() : buf_a.data();
+        const std::uint8_t* __restrict cur = level;
+        for (int x = 0; x <= w - 2 * q; ++x) next[x] = join(cur[x], cur[x + q]);
+        level = next;
+      }
+      const std::uint8_t* __restrict t = level;
+      for (int x = 0; x < n; ++x) d[r + x] = join(t[x], t[x + shift]);
+    }
+    for (int x = 0; x < w; ++x) {
+      if (n > 0 && x == 0 && !left_edge) x = r;
+      if (n > 0 && x == r) x = right_edge ? r + n : w;
+      if (x >= w) break;
+      std::uint8_t v = s[std::max(0, x - r)];
+      for (int k = std::max(0, x - r) + 1; k <= std::min(w - 1, x + r); ++k) v = join(v, s[k]);
+      d[x] = v;
+    }
+  }
+}
+
+void row_extremum(bool dilate, const cv::Mat& src, cv::Mat& dst, int r,
+                  std::vector<std::uint8_t>& buf_a, std::vector<std::uint8_t>& buf_b,
+                  bool left_edge, bool right_edge) {
+  if (dilate) {
+    row_extremum_t<true>(src, dst, r, buf_a, buf_b, left_edge, right_edge);
+  } else {
+    row_extremum_t<false>(src, dst, r, buf_a, buf_b, left_edge, right_edge);
+  }
+}
+
 // The row strip i of n of a region.
 cv::Rect strip_of(const cv::Rect& region, int i, int n) {
   const int a = region.y + static_cast<int>(static_cast<long long>(region.height) * i / n);
@@ -151,6 +205,7 @@ void StripMorphology::apply_line_pair(const cv::Mat& src, cv::Mat& dst, int op,
                                       int strips, const cv::Rect& region_in) {
   CV_Assert(op == cv::MORPH_TOPHAT || op == cv::MORPH_BLACKHAT);
   CV_Assert(vertical.cols == 1 && cv::countNonZero(vertical) == vertical.rows);
+  CV_Assert(horizontal.rows == 1 && cv::countNonZero(horizontal) == horizontal.cols);
   const cv::Rect image(0, 0, src.cols, src.rows);
   const cv::Rect region = region_in & image;
   const int n = prepare(src, dst, region, strips);
@@ -158,14 +213,22 @@ void StripMorphology::apply_line_pair(const cv::Mat& src, cv::Mat& dst, int op,
     const cv::Rect out = strip_of(region, i, n);
     cv::Mat d = dst(out);
     StripBuffers& buf = buffers_[static_cast<std::size_t>(i)];
-    const cv::Mat h = compound_strip(op, src, out, horizontal, buf.inner, buf.outer);
+    const bool dilate_first = inner_op(op) == cv::MORPH_DILATE;
+    // The horizontal line on the strip's rows grown by twice its half-width, taken alone (as
+    // the vertical line below): no halo rows.
+    const int hx = horizontal.cols / 2;
+    const cv::Rect wide = cv::Rect(out.x - 2 * hx, out.y, out.width + 4 * hx, out.height) & image;
+    const bool left = wide.x == 0;
+    const bool right = wide.x + wide.width == image.width;
+    row_extremum(dilate_first, src(wide), buf.inner, hx, buf.row_a, buf.row_b, left, right);
+    row_extremum(!dilate_first, buf.inner, buf.outer, hx, buf.row_a, buf.row_b, left, right);
+    const cv::Mat h = buf.outer(cv::Rect(out.x - wide.x, 0, out.width, out.height));
     // The vertical line on the strip grown by twice its half-height, taken alone: its inner
     // result is exact but for the outer half-height rows, which the outer operation of the
     // strip's rows does not reach.
     const int hy = vertical.rows / 2;
     const cv::Rect grown =
         cv::Rect(out.x, out.y - 2 * hy, out.width, out.height + 4 * hy) & image;
-    const bool dilate_first = inner_op(op) == cv::MORPH_DILATE;
     const bool top = grown.y == 0;
     const bool bottom = grown.y + grown.height == image.height;
     column_extremum(dilate_first, src(grown), buf.inner, hy, buf.table, buf.spare, top, bottom);

@@ -16,6 +16,7 @@
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <cstdint>
 #include <vector>
 
 #include "detectors/detector_params.h"
@@ -51,6 +52,8 @@ class StripMorphology {
     cv::Mat combined;  // the pair's minimum or maximum
     cv::Mat table;     // the vertical line's sparse table, and its spare level
     cv::Mat spare;
+    std::vector<std::uint8_t> row_a;  // the horizontal line's row levels
+    std::vector<std::uint8_t> row_b;
   };
   // dst (re)allocated to the source's size and type; the strip count for the region (0 when
   // it is empty), with a buffer for each strip.
