@@ -180,6 +180,8 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
   all.insert(all.end(), dm.begin(), dm.end());
   out["morphological"] = {{"detections", dm.size()},
                           {"rejected_clutter", rm->rejected_clutter},
+                          {"rejected_size", rm->rejected_size},
+                          {"rejected_isolation", rm->rejected_isolation},
                           {"removed_by_flare_mask", rm->removed_by_flare_mask}};
   if (!previous.empty()) {
     const detectors::DifferencingDetector diff{detectors::DifferencingParams{}};

@@ -27,9 +27,10 @@ core::Detection detection_from_blob(const Blob& b, const core::CameraModel& came
 bool in_mask(const cv::Mat& mask, const core::Detection& d);
 
 // Robust spread (Q75 - Q25) / 1.349 [DN] (a Gaussian's sigma; a quarter of the ring may be
-// something else, such as the edge of a cloud strip next to an aircraft) of `image` over the ring between `gap` and
-// gap + width px outside a box, counting only pixels where `valid` is non-zero (all when
-// empty); negative when fewer than 16 pixels qualify. `hist` is a caller-owned scratch.
+// something else, such as the edge of a cloud strip next to an aircraft) of `image` over the
+// ring between `gap` and gap + width px outside a box, counting only pixels where `valid` is
+// non-zero (all when empty); negative when fewer than 16 pixels qualify. `hist` is a
+// caller-owned scratch.
 double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box, int gap,
                    int width, std::array<std::uint32_t, 256>& hist);
 

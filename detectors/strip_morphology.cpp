@@ -231,8 +231,10 @@ void StripMorphology::apply_line_pair(const cv::Mat& src, cv::Mat& dst, int op,
         cv::Rect(out.x, out.y - 2 * hy, out.width, out.height + 4 * hy) & image;
     const bool top = grown.y == 0;
     const bool bottom = grown.y + grown.height == image.height;
-    column_extremum(dilate_first, src(grown), buf.inner, hy, buf.table, buf.spare, top, bottom);
-    column_extremum(!dilate_first, buf.inner, buf.second, hy, buf.table, buf.spare, top, bottom);
+    column_extremum(dilate_first, src(grown), buf.inner_v, hy, buf.table, buf.spare, top,
+                    bottom);
+    column_extremum(!dilate_first, buf.inner_v, buf.second, hy, buf.table, buf.spare, top,
+                    bottom);
     const cv::Mat v =
         buf.second(cv::Rect(0, out.y - grown.y, out.width, out.height));
     if (op == cv::MORPH_TOPHAT) {

@@ -46,9 +46,10 @@ class StripMorphology {
 
  private:
   struct StripBuffers {
-    cv::Mat inner;  // the inner operation on the strip with its halo
-    cv::Mat outer;   // the outer operation on that
-    cv::Mat second;    // the outer operation with the second element of a pair
+    cv::Mat inner;     // the inner operation on the strip with its halo (a pair: horizontal)
+    cv::Mat outer;     // the outer operation on that
+    cv::Mat inner_v;   // a pair's vertical line: the inner operation (its own size) ...
+    cv::Mat second;    // ... and the outer one
     cv::Mat combined;  // the pair's minimum or maximum
     cv::Mat table;     // the vertical line's sparse table, and its spare level
     cv::Mat spare;
