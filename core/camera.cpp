@@ -135,8 +135,9 @@ double alpha_of_pixel(const Eigen::Vector2d& uv, double cx, double cy) {
 double CameraModel::angle_outside_fov(const Eigen::Vector3d& d_cam) const {
   const Eigen::Vector3d s = d_cam.normalized();
   const double off_axis = std::acos(std::clamp(s.z(), -1.0, 1.0));
-  // The azimuth about the axis, in pixel-scaled normalised coordinates (fx x, fy y).
-  const double phi = std::atan2(s.y() * k_.fx, s.x() * k_.fx);
+  // The azimuth about the axis, in normalised image coordinates (x / z, y / z), where the
+  // border is expressed below.
+  const double phi = std::atan2(s.y(), s.x());
   const double cphi = std::cos(phi);
   const double sphi = std::sin(phi);
   const double x0 = (-0.5 - k_.cx) / k_.fx;

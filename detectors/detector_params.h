@@ -15,8 +15,9 @@ enum class ElementShape { kRect, kEllipse, kCross, kLinePair };
 // fast (~2 ms per 8 MP pass here); ellipses and crosses are ~6x slower in OpenCV.
 // kLinePair is a point-target element for the top-hats (StripMorphology::apply_line_pair): a
 // horizontal line of width_px and a vertical line of height_px, the response being the smaller
-// of the two top-hats, so that strips and edges long in either direction give none; it costs
-// what the rectangle costs (the same two 1-D passes per operation).
+// of the two top-hats, so that strips and edges long in either direction give none. Each line
+// is a sparse table of max/min passes; the pair costs ~0.8 ms more than the rectangle per 8 MP
+// sky frame (docs/results.md).
 struct StructuringElement {
   ElementShape shape = ElementShape::kRect;
   int width_px = 15;   // 3..63, odd

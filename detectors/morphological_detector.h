@@ -7,8 +7,12 @@
 // outside the flare mask. Each response is thresholded against a per-tile robust noise
 // estimate (detectors/tile_noise.h), its above-threshold pixels are grouped into connected
 // components, and components are merged by non-maximum suppression (detectors/blob_extractor.h).
-// A group is kept only if its contrast stands out against the grey-level spread in a ring
-// around it (min_clutter_ratio): cloud protrusions and edge fragments fail that; and only if
+// The default element is a line pair (detector_params.h): each top-hat is the smaller of those
+// with a horizontal and a vertical line, so that cloud strips and the gaps between them, long in
+// one direction, give no response. A group is kept only if its peak is most of the grey-level
+// range around it (min_peak_fraction: the isolation test, which pieces of larger clouds fail),
+// if its contrast stands out against the grey-level spread in a ring around it
+// (min_clutter_ratio): cloud protrusions and edge fragments fail that; and only if
 // its box is at most max_size_factor times the element's size: a top-hat passes anything thin
 // in one direction, so a thin cloud strip (or the sky gap between two) responds along its
 // whole length, which a compact object the element was chosen for does not. A band of half

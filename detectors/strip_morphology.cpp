@@ -36,7 +36,7 @@ cv::Mat make_structuring_element(const StructuringElement& e) {
   int shape = cv::MORPH_RECT;
   if (e.shape == ElementShape::kEllipse) shape = cv::MORPH_ELLIPSE;
   if (e.shape == ElementShape::kCross) shape = cv::MORPH_CROSS;
-  // A line pair's extent is that of the rectangle (its two lines are built by the user).
+  // A line pair's extent is that of the rectangle (MorphologicalDetector builds its two lines).
   return cv::getStructuringElement(shape, cv::Size(e.width_px, e.height_px));
 }
 

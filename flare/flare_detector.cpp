@@ -61,15 +61,9 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
     method = FlareMethod::kSun;
     outside_deg = core::rad2deg(camera.angle_outside_fov(sun->dir_cam));
     if (*outside_deg > cfg_.max_sun_outside_fov_deg) {
-      FlareResult r;
-      r.method = method;
-      r.alpha_rad = r.alpha_initial_rad = core::wrap_line_angle(alpha0);
-      r.principal_point_px = c;
-      r.window_width_px = w;
+      FlareResult r = new_result(image, camera, alpha0, method);
       r.searched = false;
       r.sun_outside_fov_deg = outside_deg;
-      r.mask.width = image.cols;
-      r.mask.height = image.rows;
       if (verifier != nullptr) verifier->reset();
       r.time_ms = elapsed_ms(t0);
       return r;
@@ -96,6 +90,19 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
     r->sun_outside_fov_deg = outside_deg;
     r->time_ms = elapsed_ms(t0);
   }
+  return r;
+}
+
+FlareResult FlareDetector::new_result(const cv::Mat& image, const core::CameraModel& camera,
+                                      double alpha0_rad, FlareMethod method) const {
+  const auto& k = camera.intrinsics();
+  FlareResult r;
+  r.method = method;
+  r.principal_point_px = {k.cx, k.cy};
+  r.window_width_px = cfg_.scaled(cfg_.window_width_px, image.cols);
+  r.alpha_initial_rad = r.alpha_rad = core::wrap_line_angle(alpha0_rad);
+  r.mask.width = image.cols;
+  r.mask.height = image.rows;
   return r;
 }
 
@@ -181,11 +188,7 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
   const auto t0 = std::chrono::steady_clock::now();
   if (auto err = check_image(image, camera)) return *err;
   const auto& k = camera.intrinsics();
-  FlareResult r;
-  r.method = method;
-  r.principal_point_px = {k.cx, k.cy};
-  r.window_width_px = cfg_.scaled(cfg_.window_width_px, image.cols);
-  r.alpha_initial_rad = core::wrap_line_angle(alpha0_rad);
+  FlareResult r = new_result(image, camera, alpha0_rad, method);
   r.sun_px = sun.px;
   const Eigen::Vector2d c = r.principal_point_px;
   const int fitted = fit_passes(image, c, r.alpha_initial_rad, sun, r);
@@ -209,11 +212,8 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
       }
     }
   }
-  const double alpha = r.alpha_rad;
-  FlareWindow win{alpha, c, r.window_width_px, image.cols, image.rows};
-
   // The last pass's candidates against the final line.
-  win.alpha_rad = alpha;
+  const FlareWindow win{r.alpha_rad, c, r.window_width_px, image.cols, image.rows};
   LineFrame line;
   line.c = c;
   line.d = win.dir();
@@ -247,8 +247,6 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
       r.flares.push_back(f);
     }
   }
-  r.mask.width = image.cols;
-  r.mask.height = image.rows;
   const double margin = cfg_.scaled(cfg_.mask_margin_px, image.cols);
   for (const auto& f : r.flares) r.mask.discs.push_back({f.centre_px, f.radius_px + margin});
   r.time_ms = elapsed_ms(t0);

@@ -66,6 +66,10 @@ class FlareDetector {
   // sun radius; cands_ keeps the last pass's candidates. Returns how many the last pass fitted.
   int fit_passes(const cv::Mat& image, const Eigen::Vector2d& c, double alpha0_rad,
                  const SunHint& sun, FlareResult& r);
+  // A result with the method, principal point, window width, the initial (and so far final)
+  // alpha and the mask's size set; nothing searched yet.
+  FlareResult new_result(const cv::Mat& image, const core::CameraModel& camera, double alpha0_rad,
+                         FlareMethod method) const;
   // Rejects candidates near exclusions and the sun; returns the sun radius found [px].
   double reject_near_bright(const SunHint& sun, int image_width);
 
