@@ -37,6 +37,11 @@ std::function<std::optional<int>()> add_eval_flare_subcommand(CLI::App& eval_cmd
                  "A frame is a flare frame with at least this many ghosts in the truth")
       ->check(CLI::Range(1, 100))
       ->capture_default_str();
+  fl->add_option("--min-sun-visible", o->min_sun_visible,
+                 "... and with the sun at least this visible through cloud (truth/flare.csv "
+                 "sun_visible: a sun behind a cloud makes no ghost)")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   fl->add_flag("--no-intruder-check", *no_check,
                "Skip the sequential pass that counts intruders declared as flares");
   fl->add_flag("--quiet", *quiet, "No progress on stderr");

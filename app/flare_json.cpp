@@ -15,6 +15,7 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
   j["converged"] = r.converged;
   j["iterations"] = r.iterations;
   j["widened_search"] = r.widened;
+  j["sun_observed"] = r.sun_observed;
   j["searched"] = r.searched;
   j["sun_outside_fov_deg"] =
       r.sun_outside_fov_deg ? nlohmann::json(*r.sun_outside_fov_deg) : nlohmann::json();

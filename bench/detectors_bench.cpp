@@ -22,6 +22,12 @@ namespace {
 
 using namespace aotrack;
 
+// Untimed frames before the timed ones: the detectors' states allocate their buffers and fault
+// their pages in on the first frames (~0.2 s on this machine), which a running camera stream
+// pays once; without them, a short run's mean carries that start-up (12 timed frames: 52 ms
+// instead of 34 ms for both detectors).
+constexpr int kWarmUpFrames = 3;
+
 struct Frames {
   core::CameraModel camera;
   cv::Mat previous;
@@ -73,12 +79,14 @@ void BM_Morphological(benchmark::State& state) {
   detectors::MorphologicalState st;
   std::vector<core::Detection> out;
   oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
-  for (auto _ : state) {
+  const auto frame = [&] {
     arena.execute([&] {
       auto r = det.detect(f.current, sky_only ? f.sky : cv::Mat(), cv::Mat(), f.camera, st, out);
       benchmark::DoNotOptimize(r);
     });
-  }
+  };
+  for (int i = 0; i < kWarmUpFrames; ++i) frame();
+  for (auto _ : state) frame();
   state.counters["detections"] = static_cast<double>(out.size());
 }
 BENCHMARK(BM_Morphological)
@@ -98,14 +106,16 @@ void BM_Differencing(benchmark::State& state) {
   oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
   // No frame ids: the pyramids of both frames are built every call (in a stream the previous
   // frame's comes from the cache, which saves one pyramid, ~1-2 ms).
-  for (auto _ : state) {
+  const auto frame = [&] {
     arena.execute([&] {
       const detectors::DiffFrame prev{f.previous, cv::Mat(), cv::Mat(), -1};
       const detectors::DiffFrame cur{f.current, cv::Mat(), f.sky, -1};
       auto r = det.detect(cur, prev, f.camera, f.R_imu, st, out);
       benchmark::DoNotOptimize(r);
     });
-  }
+  };
+  for (int i = 0; i < kWarmUpFrames; ++i) frame();
+  for (auto _ : state) frame();
   state.counters["detections"] = static_cast<double>(out.size());
 }
 BENCHMARK(BM_Differencing)
@@ -130,7 +140,7 @@ void BM_BothDetectors(benchmark::State& state) {
   std::vector<core::Detection> b;
   oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
   std::int64_t id = 0;
-  for (auto _ : state) {
+  const auto frame = [&] {
     const bool swap = stream && id % 2 == 1;
     const cv::Mat& cur_image = swap ? f.previous : f.current;
     const cv::Mat& prev_image = swap ? f.current : f.previous;
@@ -145,12 +155,44 @@ void BM_BothDetectors(benchmark::State& state) {
       benchmark::DoNotOptimize(r2);
     });
     ++id;
-  }
+  };
+  // The steady state of a camera stream: the first frames allocate the states' buffers and
+  // fault their pages in (BM_BothDetectorsFirstFrame measures that start-up).
+  for (int i = 0; i < kWarmUpFrames; ++i) frame();
+  for (auto _ : state) frame();
   state.counters["detections"] = static_cast<double>(a.size() + b.size());
 }
 BENCHMARK(BM_BothDetectors)
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->ArgNames({"threads", "stream"})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
+// The first frame of a stream: both detectors with fresh states (buffers allocated, the
+// registration's pyramids of both frames built), what a daemon pays once per camera at start.
+void BM_BothDetectorsFirstFrame(benchmark::State& state) {
+  const Frames& f = frames();
+  const detectors::MorphologicalDetector morph{detectors::MorphologicalParams{}};
+  const detectors::DifferencingDetector diff{detectors::DifferencingParams{}};
+  std::vector<core::Detection> a;
+  std::vector<core::Detection> b;
+  oneapi::tbb::task_arena arena(1);
+  for (auto _ : state) {
+    detectors::MorphologicalState ms;
+    detectors::DifferencingState ds;
+    arena.execute([&] {
+      auto r1 = morph.detect(f.current, f.sky, cv::Mat(), f.camera, ms, a);
+      const detectors::DiffFrame prev{f.previous, cv::Mat(), cv::Mat(), 0};
+      const detectors::DiffFrame cur{f.current, cv::Mat(), f.sky, 1};
+      auto r2 = diff.detect(cur, prev, f.camera, f.R_imu, ds, b);
+      benchmark::DoNotOptimize(r1);
+      benchmark::DoNotOptimize(r2);
+    });
+  }
+  state.counters["detections"] = static_cast<double>(a.size() + b.size());
+}
+BENCHMARK(BM_BothDetectorsFirstFrame)
     ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);

@@ -328,6 +328,7 @@ Result<FlareTruthRow> flare_row(const RowView& v) {
   AOT_TRY(su, v.opt_num("sun_u_px", -kMaxPx, kMaxPx));
   AOT_TRY(sv, v.opt_num("sun_v_px", -kMaxPx, kMaxPx));
   AOT_TRY(n, v.i64("ghost_count", 0, 100000));
+  AOT_TRY(vis, v.opt_num("sun_visible", 0.0, 1.0));
   if (su.has_value() != sv.has_value()) {
     return Error{"columns 'sun_u_px', 'sun_v_px': give both or neither"};
   }
@@ -339,6 +340,7 @@ Result<FlareTruthRow> flare_row(const RowView& v) {
   r.sun_in_image = in_image;
   if (su) r.sun_px = Eigen::Vector2d(*su, *sv);
   r.ghost_count = static_cast<int>(n);
+  r.sun_visible = vis;
   return r;
 }
 
@@ -451,7 +453,7 @@ Result<CsvTable<FlareTruthRow>> parse_flare_truth_csv(std::string text, std::str
       reader,
       {"frame_index", "camera", "utc_ns", "alpha_true_deg", "sun_off_axis_deg", "sun_in_image",
        "sun_u_px", "sun_v_px", "ghost_count"},
-      {}, flare_row, OrderFn<FlareTruthRow>{});
+      {"sun_visible"}, flare_row, OrderFn<FlareTruthRow>{});
 }
 
 Result<CsvTable<FlareGhostTruthRow>> parse_flare_ghosts_truth_csv(std::string text,
@@ -641,7 +643,7 @@ void write_intruders_row(CsvWriter& w, const IntruderTruthRow& r, bool vel) {
 
 void write_flare_header(CsvWriter& w) {
   for (auto c : {"frame_index", "camera", "utc_ns", "alpha_true_deg", "sun_off_axis_deg",
-                 "sun_in_image", "sun_u_px", "sun_v_px", "ghost_count"}) {
+                 "sun_in_image", "sun_u_px", "sun_v_px", "ghost_count", "sun_visible"}) {
     w.field(std::string_view(c));
   }
   w.end_row();
@@ -661,6 +663,7 @@ void write_flare_row(CsvWriter& w, const FlareTruthRow& r) {
     w.empty_field();
   }
   w.field(r.ghost_count);
+  opt_fine(w, r.sun_visible);
   w.end_row();
 }
 

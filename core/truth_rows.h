@@ -41,6 +41,9 @@ struct FlareTruthRow {
   bool sun_in_image = false;              // the sun's image point lies inside the image
   std::optional<Eigen::Vector2d> sun_px;  // the sun's image point (may be outside); none behind
   int ghost_count = 0;                    // rows of this frame and camera in flare_ghosts.csv
+  // 1 - the opacity of cloud between the camera and the sun [0, 1]: the sun disk, the glare and
+  // every ghost are scaled by it (0: the sun is hidden and makes no flare). Absent in older files.
+  std::optional<double> sun_visible;
 };
 
 // truth/flare_ghosts.csv: one row per ghost per frame and camera.

@@ -189,6 +189,8 @@ std::vector<std::string> FlareEvalOptions::validate() const {
   if (out_dir.empty()) e.push_back("--out: required");
   if (max_frames < 0) e.push_back("--max-frames: must be >= 0");
   if (min_ghosts < 1) e.push_back("--min-ghosts: must be >= 1");
+  if (!(min_sun_visible >= 0 && min_sun_visible <= 1))
+    e.push_back("--min-sun-visible: must be in [0, 1]");
   for (double w : widths_px) {
     if (!(w >= 4 && w <= 2000)) e.push_back("widths: " + tick(w) + " outside [4, 2000]");
   }
@@ -227,6 +229,10 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
     int count = 0;
     for (const auto& row : seqs[i].flare) {
       if (row.ghost_count < opt.min_ghosts || !row.sun_px) continue;
+      if (row.sun_visible && *row.sun_visible < opt.min_sun_visible) {
+        ++res.sun_hidden_frames;
+        continue;
+      }
       all.push_back({i, row.camera, row.frame_index, row.utc_ns, row.alpha_true_rad});
       ++count;
     }
@@ -314,6 +320,7 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
         sun_err.push_back(err_of(r->alpha_rad));
         sun_ms.push_back(c1 - c0);
         sun_conv += r->converged ? 1 : 0;
+        res.sun_observed += r->sun_observed ? 1 : 0;
       }
       if (ri) {
         image_err.push_back(err_of(ri->alpha_rad));
@@ -445,13 +452,17 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   std::ostringstream md;
   md << "# Lens flare evaluation (paper Section III)\n\n";
   md << "Flare frames evaluated: " << res.frames << " (of " << res.candidates_frames
-     << " with >= " << opt.min_ghosts << " ghosts)\n\n";
+     << " with >= " << opt.min_ghosts << " ghosts and the sun at least " << fmt(opt.min_sun_visible)
+     << " visible through cloud; " << res.sun_hidden_frames
+     << " more had the ghosts but the sun behind cloud, which hides them)\n\n";
   for (const auto& s : res.sequences) md << "- " << s << "\n";
   md << "\nAngular error |alpha - alpha_true| [deg]; alpha_true is the flare line of the true sun "
         "through the principal point (truth/flare.csv). \"initial\" is the sun prediction from "
         "the measured (or perturbed) meta alone, \"final\" after the window / candidates / fit "
         "refinement. w in pixels at the paper's 3296 px width (scaled to the frames).\n\n";
   md << "## Sun-based against image-based (Fig. 9), w = 120\n\n";
+  md << "Sun-based runs that found the sun disk near its predicted image (sun_snap_deg): "
+     << res.sun_observed << ". ";
   md << "Image-based runs that found the sun blob (sun_in_frame): " << res.image_used_sun_blob
      << ", sweep only: " << res.image_sweep_only
      << ". Cost = CPU time of the stage on one "
@@ -518,6 +529,9 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   nlohmann::json j;
   j["frames"] = res.frames;
   j["candidate_frames"] = res.candidates_frames;
+  j["sun_hidden_frames"] = res.sun_hidden_frames;
+  j["sun_observed"] = res.sun_observed;
+  j["min_sun_visible"] = opt.min_sun_visible;
   j["sequences"] = res.sequences;
   j["sun"] = stats_json(res.sun);
   j["image"] = stats_json(res.image);

@@ -30,6 +30,9 @@ struct FlareEvalOptions {
   std::filesystem::path out_dir;
   int max_frames = 300;        // frames with ghosts to evaluate, spread evenly over all; 0 = all
   int min_ghosts = 2;          // a frame counts as a flare frame with at least this many ghosts
+  // ... and with the sun at least this visible through cloud (truth/flare.csv sun_visible; the
+  // ghosts are scaled by it, a sun behind a cloud makes none). Files without the column: all.
+  double min_sun_visible = 0.5;
   bool intruder_check = true;  // the sequential pass with verification
   std::vector<double> widths_px = {40, 60, 80, 100, 120, 150, 200, 250, 300};
   std::vector<double> time_offsets_min = {-30, -20, -10, -5, -2, 0, 2, 5, 10, 20, 30};
@@ -64,12 +67,14 @@ struct Sweep {
 struct FlareEvalResult {
   int frames = 0;                      // flare frames evaluated
   int candidates_frames = 0;           // flare frames available
+  int sun_hidden_frames = 0;           // frames with enough ghosts but the sun behind cloud
   std::vector<std::string> sequences;  // names with their frame counts
   std::vector<Sweep> sweeps;           // width, time, date, latitude, longitude, altitude,
                                        // roll, pitch, yaw
   ErrorStats sun;                      // sun-based at w = 120 (reference)
   ErrorStats image;                    // image-based at w = 120
   int image_used_sun_blob = 0;         // image-based runs that found the sun blob
+  int sun_observed = 0;                // sun-based runs that found the sun disk near its prediction
   int image_sweep_only = 0;            // image-based runs without it (the sweep)
   double sun_ms_median = 0, image_ms_median = 0;  // stage CPU time per frame [ms]
   double sun_ms_q95 = 0, image_ms_q95 = 0;

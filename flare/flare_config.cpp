@@ -49,6 +49,7 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "fallback_downsample", fallback_downsample, 1, 8);
   check_range(e, "sun_prior_range_deg", sun_prior_range_deg, 0.0, 90.0);
   check_range(e, "sun_search_range_deg", sun_search_range_deg, 0.0, 90.0);
+  check_range(e, "sun_snap_deg", sun_snap_deg, 0.0, 45.0);
   check_range(e, "max_sun_outside_fov_deg", max_sun_outside_fov_deg, 0.0, 180.0);
   check_range(e, "accept_distance_px", accept_distance_px, 0.5, 1000.0);
   check_range(e, "verify_min_frames", verify_min_frames, 1, 100);
@@ -58,6 +59,13 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "verify_max_missed", verify_max_missed, 0, 100);
   check_range(e, "mask_margin_px", mask_margin_px, 0.0, 1000.0);
   return e;
+}
+
+int FlareConfig::fallback_factor(int width_px) const {
+  const double k = scaled(fallback_downsample, width_px);
+  int f = 1;
+  while (f < 8 && 2.0 * f <= k * std::sqrt(2.0)) f *= 2;  // the power of two nearest k
+  return f;
 }
 
 int FlareConfig::scaled_odd(int size_px, int width_px) const {

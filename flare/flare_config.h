@@ -40,7 +40,10 @@ struct FlareConfig {
   // --- image-only fallback (Section II-A.1) -----------------------------------------------------
   double coarse_step_deg = 3.0;      // first sweep over [0, 180)
   double fine_step_deg = 0.25;       // second sweep, +- one coarse step around the best
-  int fallback_downsample = 2;       // global candidates are extracted at 1/this resolution
+  // The global candidates are extracted at 1/this resolution at the reference width, 1/(this x
+  // width / reference width) at others, rounded to a power of two (fallback_factor): at 1/4 of
+  // 3296 px, as at 1/2 of 1648 px, a ghost of the smallest kind is still ~3 px across.
+  int fallback_downsample = 4;
   double sun_prior_range_deg = 6.0;  // with a sun blob, sweep only +- this around its line
   // Sun path: when the sun's predicted image lies in the frame and the window about its line
   // gives no converged line (an attitude error, mostly yaw, turns the line fast when the sun is
@@ -48,6 +51,14 @@ struct FlareConfig {
   // does and refine from the best; kept when it converges on at least as many candidates.
   // 0 turns it off.
   double sun_search_range_deg = 20.0;
+  // Sun path: when the sun's predicted image lies within this angle of the frame, its disk (a
+  // large, solid, saturated blob: the image-only path's test) is looked for within this angle of
+  // the prediction; when found, the line starts from the observed sun through the principal
+  // point, and the observed sun is the reference of the position along the line. An attitude
+  // error, yaw above all, moves the predicted sun image by about the error's angle while it
+  // turns the line by several times that when the sun is near the image centre. 0 turns it off.
+  // 0..45.
+  double sun_snap_deg = 6.0;
   // Sun path: a lens makes ghosts only of a sun in or near its field of view. When the frame's
   // sun lies more than this outside the field of view (CameraModel::angle_outside_fov; behind
   // the camera is always beyond), the stage searches nothing, declares no flare and reports
@@ -82,6 +93,8 @@ struct FlareConfig {
   }
   // An odd size of at least 3 (threshold block, structuring element) for the given width.
   int scaled_odd(int size_px, int width_px) const;
+  // fallback_downsample for an image `width_px` wide: 1, 2, 4 or 8.
+  int fallback_factor(int width_px) const;
 };
 
 }  // namespace aotrack::flare

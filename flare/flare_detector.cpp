@@ -56,6 +56,7 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
   FlareMethod method = FlareMethod::kImage;
   SunHint hint;
   std::optional<double> outside_deg;
+  bool sun_observed = false;
   if (sun) {
     alpha0 = sun->line.alpha_rad;
     method = FlareMethod::kSun;
@@ -76,6 +77,20 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
     hint.side = sun->line.side == core::LineSide::kNegative   ? -1
                 : sun->line.side == core::LineSide::kPositive ? 1
                                                               : 0;
+    if (hint.px && cfg_.sun_snap_deg > 0.0) {
+      const double radius = k.fx * std::tan(core::deg2rad(cfg_.sun_snap_deg));
+      const Eigen::Vector2d& p = *hint.px;
+      const bool near_frame = p.x() > -radius && p.y() > -radius && p.x() < image.cols + radius &&
+                              p.y() < image.rows + radius;
+      if (near_frame) {
+        if (const auto blob = search_.find_sun_near(image, p, radius, cfg_)) {
+          hint.px = blob->centre_px;
+          hint.radius_px = blob->radius_px;
+          alpha0 = core::alpha_of_pixel(blob->centre_px, c.x(), c.y());
+          sun_observed = true;
+        }
+      }
+    }
   } else {
     const DirectionEstimate est = search_.search(image, c, cfg_, w);
     alpha0 = est.alpha_rad;
@@ -88,6 +103,7 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
   auto r = refine_from(image, camera, alpha0, method, hint, verifier);
   if (r) {
     r->sun_outside_fov_deg = outside_deg;
+    r->sun_observed = sun_observed;
     r->time_ms = elapsed_ms(t0);
   }
   return r;

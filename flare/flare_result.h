@@ -83,6 +83,9 @@ struct FlareResult {
   bool converged = false;        // the last update was below alpha_threshold within max_iterations
   int iterations = 0;            // window / candidates / fit passes run (of the kept refinement)
   bool widened = false;          // the sun path's line came from the sweep about the prediction
+  // Sun path: the sun's disk was found near its predicted image (FlareConfig::sun_snap_deg); the
+  // line started from the observed sun, and sun_px is the observed one.
+  bool sun_observed = false;
   // false: the sun path found the sun too far outside the field of view to make flares
   // (FlareConfig::max_sun_outside_fov_deg): nothing searched, no flares, an empty mask.
   bool searched = true;

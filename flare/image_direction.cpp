@@ -90,20 +90,19 @@ std::optional<SunBlob> find_sun_blob(const cv::Mat& small, double scale, int sat
 
 void ImageDirectionSearch::extract_global(const cv::Mat& image, const FlareConfig& cfg,
                                           DirectionEstimate& est) {
-  const int k = cfg.fallback_downsample;
-  if (k > 1) {
-    cv::resize(image, small_, cv::Size(image.cols / k, image.rows / k), 0, 0, cv::INTER_AREA);
-  } else {
-    small_ = image;
+  // Halvings of the image to 1/kSunFactor (OpenCV's area resize is much faster for a factor of 2
+  // than for larger ones); the global candidates at 1/k come from the same chain when k is a
+  // power of two.
+  const cv::Mat* src = &image;
+  for (std::size_t i = 0; i < halves_.size(); ++i) {
+    cv::resize(*src, halves_[i], cv::Size(src->cols / 2, src->rows / 2), 0, 0, cv::INTER_AREA);
+    src = &halves_[i];
   }
+  const int k = cfg.fallback_factor(image.cols);
+  small_ = k == 1 ? image : halves_[k == 2 ? 0 : k == 4 ? 1 : 2];
   const CandidateParams p = CandidateParams::from_config(cfg, image.cols);
-  // The sun at 1/(4k): averaging 16 k^2 pixels keeps the solid saturated disk saturated but not
-  // sun glint on water or bright cloud texture, whose saturated pixels are scattered.
-  // (Two halvings: OpenCV's area resize is much faster for a factor of 2 than of 4.)
-  cv::resize(small_, mid_, cv::Size(small_.cols / 2, small_.rows / 2), 0, 0, cv::INTER_AREA);
-  cv::resize(mid_, tiny_, cv::Size(mid_.cols / 2, mid_.rows / 2), 0, 0, cv::INTER_AREA);
-  est.sun = find_sun_blob(tiny_, static_cast<double>(small_.cols) / tiny_.cols * k, p.saturation,
-                          p.sun_disk_min_area, sun_buf_);
+  const cv::Mat& tiny = halves_.back();
+  est.sun = find_sun_blob(tiny, kSunFactor, p.saturation, p.sun_disk_min_area, sun_buf_);
   extractor_.extract_image(small_, k, p, cands_, exclusions_, cfg.max_elongation);
   const double margin = cfg.scaled(cfg.blooming_margin_px, image.cols);
   for (auto& cand : cands_) {
@@ -122,6 +121,36 @@ void ImageDirectionSearch::extract_global(const cv::Mat& image, const FlareConfi
   }
   reject_clutter(cands_, cfg.scaled(cfg.clutter_radius_px, image.cols), cfg.clutter_max_neighbours);
   for (const auto& cand : cands_) est.candidates += cand.reject == RejectReason::kNone ? 1 : 0;
+}
+
+std::optional<SunBlob> ImageDirectionSearch::find_sun_near(const cv::Mat& image,
+                                                           const Eigen::Vector2d& near_px,
+                                                           double radius_px,
+                                                           const FlareConfig& cfg) {
+  // The region, its origin and size multiples of the downsampling factor so that each tiny pixel
+  // averages whole image pixels as in the global path.
+  const int f = kSunFactor;
+  const auto down = [f](double v) { return static_cast<int>(std::floor(v / f)) * f; };
+  const int x0 = std::max(0, down(near_px.x() - radius_px));
+  const int y0 = std::max(0, down(near_px.y() - radius_px));
+  const int x1 = std::min(down(image.cols), down(near_px.x() + radius_px) + f);
+  const int y1 = std::min(down(image.rows), down(near_px.y() + radius_px) + f);
+  if (x1 - x0 < 2 * f || y1 - y0 < 2 * f) return std::nullopt;
+  const cv::Mat roi = image(cv::Rect(x0, y0, x1 - x0, y1 - y0));
+  const cv::Mat* src = &roi;
+  for (std::size_t i = 0; i < near_halves_.size(); ++i) {
+    cv::resize(*src, near_halves_[i], cv::Size(src->cols / 2, src->rows / 2), 0, 0,
+               cv::INTER_AREA);
+    src = &near_halves_[i];
+  }
+  const cv::Mat& tiny = near_halves_.back();
+  const CandidateParams p = CandidateParams::from_config(cfg, image.cols);
+  std::optional<SunBlob> b =
+      find_sun_blob(tiny, static_cast<double>(f), p.saturation, p.sun_disk_min_area, near_buf_);
+  if (!b) return std::nullopt;
+  b->centre_px += Eigen::Vector2d(x0, y0);
+  if ((b->centre_px - near_px).norm() > radius_px) return std::nullopt;
+  return b;
 }
 
 DirectionEstimate ImageDirectionSearch::search(const cv::Mat& image, const Eigen::Vector2d& c,

@@ -10,6 +10,7 @@
 // Not thread-safe (keeps its buffers); one per stage.
 
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -64,15 +65,26 @@ class ImageDirectionSearch {
   DirectionEstimate search_near(const cv::Mat& image, const Eigen::Vector2d& c,
                                 const FlareConfig& cfg, double window_width_px,
                                 double alpha_center_rad, double range_rad);
+  // The sun's disk (find_sun_blob's test, downsampled as in search) within radius_px of near_px
+  // (the sun's predicted image), searched in that region of the image only; nullopt when none.
+  std::optional<SunBlob> find_sun_near(const cv::Mat& image, const Eigen::Vector2d& near_px,
+                                       double radius_px, const FlareConfig& cfg);
   // The global candidates of the last search (after sun and blooming rejection).
   const std::vector<FlareCandidate>& candidates() const { return cands_; }
 
  private:
   // Downsampling, the sun blob and the global candidates with their rejections, into est/cands_.
   void extract_global(const cv::Mat& image, const FlareConfig& cfg, DirectionEstimate& est);
+  // The sun's disk is tested at 1/8 resolution: averaging 64 pixels keeps the solid saturated disk
+  // saturated, but not sun glint on water or bright cloud texture, whose saturated pixels are
+  // scattered. Three halvings.
+  static constexpr int kSunFactor = 8;
   CandidateExtractor extractor_;
-  cv::Mat small_, mid_, tiny_;
+  std::array<cv::Mat, 3> halves_;  // the image at 1/2, 1/4, 1/8
+  cv::Mat small_;                  // the global candidates' image (a header of one of the above)
   SunBlobBuffers sun_buf_;
+  std::array<cv::Mat, 3> near_halves_;  // find_sun_near's region at 1/2, 1/4, 1/8
+  SunBlobBuffers near_buf_;
   std::vector<FlareCandidate> cands_;
   std::vector<ExclusionDisc> exclusions_;
 };

@@ -241,6 +241,7 @@ RenderedFrame Renderer::render(const FrameInput& in, const PreparedCamera& cam, 
     const double t = cloud_hit(fc.sun_w);
     if (t > 0) fc.sun_visible = 1.0f - cloud_sample(fc.sun_w, t, 1.0f, 1.0f).alpha;
   }
+  out.sun_visible = fc.sun_visible;
 
   // Lens flare layout and the sun's image.
   const Eigen::Vector3d sun_cam = R_CN * in.sun_ned.normalized();

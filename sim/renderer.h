@@ -84,6 +84,8 @@ struct RenderedFrame {
   cv::Mat image;     // CV_8UC1 or CV_16UC1
   cv::Mat sky_mask;  // CV_8UC1, 255 = sky (no terrain hit; clouds count as sky); empty if off
   FlareLayout flare;
+  // 1 - the cloud opacity toward the sun: the sun disk, glare and ghosts are scaled by it.
+  double sun_visible = 1.0;
   std::vector<AircraftTruth> aircraft;
 };
 

@@ -343,6 +343,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
       f.sun_in_image = sc.image.in_image;
       if (fr.flare.sun_in_front) f.sun_px = fr.flare.sun_px;
       f.ghost_count = static_cast<int>(fr.flare.ghosts.size());
+      f.sun_visible = fr.sun_visible;
       if (auto e = check(wr.write_flare_truth(f))) return *e;
       for (const GhostInstance& g : fr.flare.ghosts) {
         core::FlareGhostTruthRow gr;

@@ -47,6 +47,12 @@ TEST(FlareConfig, ScalesWithTheImageWidth) {
   EXPECT_EQ(c.scaled_odd(41, 3296), 41);
   EXPECT_EQ(c.scaled_odd(41, 1648) % 2, 1);
   EXPECT_EQ(c.scaled_odd(3, 200), 3);
+  // The image-only path's downsampling: 4 at 3296 px, the nearest power of two elsewhere.
+  EXPECT_EQ(c.fallback_factor(3296), 4);
+  EXPECT_EQ(c.fallback_factor(2448), 4);  // 2.97: nearer 4 than 2 (geometrically)
+  EXPECT_EQ(c.fallback_factor(1648), 2);
+  EXPECT_EQ(c.fallback_factor(1024), 1);
+  EXPECT_EQ(c.fallback_factor(13184), 8);  // at most 8
 }
 
 }  // namespace

@@ -173,6 +173,66 @@ TEST(FlareDetector, SweepAboutThePredictionRecoversALargeLineError) {
   EXPECT_GE(narrow_failures, cases / 2);
 }
 
+// A yaw error moves the predicted sun image sideways by about the error's angle; with the sun
+// near the image centre that turns the predicted line by several times the error. The sun's disk,
+// found near the prediction (sun_snap_deg), gives the line back; without the disk, or with the
+// snap off, the window about the predicted line is searched as before.
+TEST(FlareDetector, ObservedSunDiskCorrectsAYawError) {
+  FlareConfig off_cfg;
+  off_cfg.declare_unverified = true;
+  off_cfg.sun_snap_deg = 0.0;
+  off_cfg.sun_search_range_deg = 0.0;
+  auto off = FlareDetector::create(off_cfg);
+  ASSERT_TRUE(off.ok());
+  FlareConfig on_cfg = off_cfg;
+  on_cfg.sun_snap_deg = 6.0;
+  auto on = FlareDetector::create(on_cfg);
+  ASSERT_TRUE(on.ok());
+  int off_failures = 0;
+  int cases = 0;
+  for (double alpha_true : {40.0, 125.0}) {
+    test::SyntheticScene s;
+    s.alpha_rad = deg2rad(alpha_true);
+    s.sun_distance_px = 350;    // a 4 deg yaw error (~200 px) turns the line by 20-35 deg
+    s.sun_disk_radius_px = 65;  // area 13 300 px^2: above the 10 000 px^2 of a sun disk
+    s.ghosts = {{-0.8, 20, 28}, {-1.2, 12, 40}, {-1.6, 9, 45}, {-2.0, 14, 35}, {-2.5, 16, 30}};
+    s.seed = static_cast<unsigned>(alpha_true);
+    const cv::Mat img = test::render_scene(s);
+    const double fx = s.camera().intrinsics().fx;
+    for (double yaw_err : {-4.0, 4.0}) {
+      ++cases;
+      const Eigen::Vector2d predicted =
+          s.sun_px() + Eigen::Vector2d(fx * std::tan(deg2rad(yaw_err)), 0.0);
+      const auto sun = test::sun_at_pixel(s, predicted);
+      const std::string where =
+          "alpha " + std::to_string(alpha_true) + " yaw error " + std::to_string(yaw_err);
+      auto r = on->detect(img, s.camera(), sun, nullptr);
+      ASSERT_TRUE(r.ok());
+      EXPECT_TRUE(r->sun_observed) << where;
+      ASSERT_TRUE(r->sun_px.has_value());
+      EXPECT_LT((*r->sun_px - s.sun_px()).norm(), 3.0) << where;
+      EXPECT_TRUE(r->converged) << where;
+      EXPECT_LT(alpha_error_deg(*r, s), 0.5) << where;
+      EXPECT_GE(r->flares.size(), 4u) << where;
+      auto o = off->detect(img, s.camera(), sun, nullptr);
+      ASSERT_TRUE(o.ok());
+      EXPECT_FALSE(o->sun_observed);
+      if (alpha_error_deg(*o, s) > 3.0) ++off_failures;
+    }
+    // No disk in the image (the sun behind a cloud): the prediction is kept.
+    s.sun_disk_radius_px = 0;
+    const cv::Mat hidden = test::render_scene(s);
+    const auto sun = test::sun_at_pixel(s, s.sun_px() + Eigen::Vector2d(0.07 * fx, 0.0));
+    auto r = on->detect(hidden, s.camera(), sun, nullptr);
+    ASSERT_TRUE(r.ok());
+    EXPECT_FALSE(r->sun_observed);
+    EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_initial_rad, sun.line.alpha_rad)), 0.0,
+                1e-9);
+  }
+  std::printf("without the observed sun %d of %d cases ended > 3 deg off\n", off_failures, cases);
+  EXPECT_GE(off_failures, cases / 2);
+}
+
 TEST(FlareDetector, ReportsNotConvergedWithoutCandidates) {
   test::SyntheticScene s;  // no ghosts
   s.width = 1648;
@@ -218,19 +278,21 @@ TEST(FlareDetector, RejectsBloomingAndTheSunDisk) {
   }
 }
 
+// At half and at full 8 MP resolution (the global candidates at 1/2 and at 1/4 of them).
 TEST(FlareDetector, FallbackFindsTheLineWithoutMeta) {
   auto det = make_detector();
-  for (double alpha_true : {8.0, 47.0, 92.0, 133.0, 171.0}) {
+  for (double alpha_true : {8.0, 47.0, 92.0, 133.0, 171.0, 64.0}) {
+    const double scale = alpha_true == 64.0 ? 2.0 : 1.0;  // the last one at 3296 x 2472
     test::SyntheticScene s;
-    s.width = 1648;
-    s.height = 1236;
+    s.width = static_cast<int>(1648 * scale);
+    s.height = static_cast<int>(1236 * scale);
     s.alpha_rad = deg2rad(alpha_true);
-    s.sun_distance_px = 1300;  // outside the frame: no sun blob
-    s.ghosts = test::ghost_chain(0.6);
+    s.sun_distance_px = 1300 * scale;  // outside the frame: no sun blob
+    s.ghosts = test::ghost_chain(0.6 * scale);
     s.seed = 7 + static_cast<unsigned>(alpha_true);
     // Two isolated bright spots off the line (e.g. a lit roof): they must not win the sweep.
-    s.blobs.push_back({s.c() + Eigen::Vector2d(-500, 400), 7, 45});
-    s.blobs.push_back({s.c() + Eigen::Vector2d(450, 420), 6, 45});
+    s.blobs.push_back({s.c() + scale * Eigen::Vector2d(-500, 400), 7 * scale, 45});
+    s.blobs.push_back({s.c() + scale * Eigen::Vector2d(450, 420), 6 * scale, 45});
     const cv::Mat img = test::render_scene(s);
     auto r = det.detect(img, s.camera(), std::nullopt, nullptr);
     ASSERT_TRUE(r.ok());

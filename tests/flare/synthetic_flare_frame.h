@@ -91,13 +91,9 @@ inline cv::Mat render_scene(const SyntheticScene& s) {
   return out;
 }
 
-// The sun as the flare stage receives it from the meta, with the line rotated by `alpha_error`
-// about the optical axis (a roll error).
-inline flare::SunInCamera sun_with_error(const SyntheticScene& s, double alpha_error_rad) {
+// The sun as the flare stage receives it from the meta, predicted at the pixel `px`.
+inline flare::SunInCamera sun_at_pixel(const SyntheticScene& s, const Eigen::Vector2d& px) {
   const core::CameraModel cam = s.camera();
-  const Eigen::Vector2d c = s.c();
-  const double a = s.alpha_rad + alpha_error_rad;
-  const Eigen::Vector2d px = c + s.sun_distance_px * Eigen::Vector2d(std::cos(a), -std::sin(a));
   const auto& k = cam.intrinsics();
   flare::SunInCamera sun;
   sun.dir_cam = Eigen::Vector3d((px.x() - k.cx) / k.fx, (px.y() - k.cy) / k.fy, 1.0).normalized();
@@ -105,6 +101,13 @@ inline flare::SunInCamera sun_with_error(const SyntheticScene& s, double alpha_e
   sun.line = cam.flare_line(sun.dir_cam);
   sun.off_axis_rad = std::acos(sun.dir_cam.z());
   return sun;
+}
+
+// The sun as the flare stage receives it from the meta, with the line rotated by `alpha_error`
+// about the optical axis (a roll error).
+inline flare::SunInCamera sun_with_error(const SyntheticScene& s, double alpha_error_rad) {
+  const double a = s.alpha_rad + alpha_error_rad;
+  return sun_at_pixel(s, s.c() + s.sun_distance_px * Eigen::Vector2d(std::cos(a), -std::sin(a)));
 }
 
 // A typical ghost chain: on both sides of c, from near it to beyond the sun's distance.
