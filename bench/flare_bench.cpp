@@ -3,11 +3,13 @@
 //   - sun path with an exact line (one pass) and with a 2.5 deg roll error (refinement passes);
 //   - the sun path at several window angles (the strip is wider for diagonal lines);
 //   - the image-only path with the sun outside and inside the frame.
-// The per-pass counters (iterations) come with each result. Also the real AOT frames
+// The per-pass counters (iterations) come with each result; the sun path also without the coarse
+// pass for large faint ghosts. Also the real AOT frames
 // (2448 x 2048) when ../shared/data is present.
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
+#include <map>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -34,15 +36,17 @@ Fixture make_fixture(double alpha_deg, double sun_distance_px, double sun_radius
   return f;
 }
 
-flare::FlareDetector make_detector() {
+flare::FlareDetector make_detector(bool coarse_pass = true) {
   cv::setNumThreads(1);
   flare::FlareConfig cfg;
   cfg.declare_unverified = true;
+  if (!coarse_pass) cfg.coarse_downsample = 1;
   return std::move(flare::FlareDetector::create(cfg)).value();
 }
 
-void run(benchmark::State& state, const Fixture& f, const std::optional<flare::SunInCamera>& sun) {
-  auto det = make_detector();
+void run(benchmark::State& state, const Fixture& f, const std::optional<flare::SunInCamera>& sun,
+         bool coarse_pass = true) {
+  auto det = make_detector(coarse_pass);
   const core::CameraModel cam = f.scene.camera();
   int iterations = 0;
   int frames = 0;
@@ -55,11 +59,27 @@ void run(benchmark::State& state, const Fixture& f, const std::optional<flare::S
   state.counters["passes"] = static_cast<double>(iterations) / std::max(1, frames);
 }
 
+// One fixture per window angle (rendered once).
+const Fixture& fixture_at(int alpha_deg) {
+  static std::map<int, Fixture> fixtures;
+  auto it = fixtures.find(alpha_deg);
+  if (it == fixtures.end()) it = fixtures.emplace(alpha_deg, make_fixture(alpha_deg, 2200, 0)).first;
+  return it->second;
+}
+
 void BM_FlareSunExact(benchmark::State& state) {
-  static const Fixture f = make_fixture(static_cast<double>(state.range(0)), 2200, 0);
+  const Fixture& f = fixture_at(static_cast<int>(state.range(0)));
   run(state, f, test::sun_with_error(f.scene, 0.0));
 }
 BENCHMARK(BM_FlareSunExact)->Arg(35)->Arg(45)->Arg(90)->Arg(170)->Unit(benchmark::kMillisecond);
+
+// The same without the coarse pass for large faint ghosts (FlareConfig::coarse_downsample = 1):
+// the difference is that pass's cost.
+void BM_FlareSunExactWithoutCoarsePass(benchmark::State& state) {
+  const Fixture& f = fixture_at(static_cast<int>(state.range(0)));
+  run(state, f, test::sun_with_error(f.scene, 0.0), false);
+}
+BENCHMARK(BM_FlareSunExactWithoutCoarsePass)->Arg(35)->Arg(90)->Unit(benchmark::kMillisecond);
 
 void BM_FlareSunRollError2p5deg(benchmark::State& state) {
   static const Fixture f = make_fixture(35, 2200, 0);

@@ -435,12 +435,29 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
             const auto& vr = v->second;
             if (!vr.in_view || vr.occluded.value_or(false) || !win.contains(vr.pixel)) continue;
             ++res.intruder_in_window_frames;
-            bool declared = r->mask.contains(vr.pixel);
+            // The flares that cover the intruder (its mask disc, or its disc plus half the
+            // intruder's span), and whether each lies on a true ghost.
             const double half_span = 0.5 * vr.wingspan_px.value_or(0.0);
+            const double margin = cfg.scaled(cfg.mask_margin_px, cam.intrinsics().width);
+            int covering = 0;
+            int off_ghost = 0;
             for (const auto& fl : r->flares) {
-              declared |= (fl.centre_px - vr.pixel).norm() <= fl.radius_px + half_span + 2.0;
+              const double dist = (fl.centre_px - vr.pixel).norm();
+              if (dist > std::max(fl.radius_px + margin, fl.radius_px + half_span + 2.0)) continue;
+              ++covering;
+              bool on_ghost = false;
+              for (auto g = ghosts.first; g != ghosts.second && !on_ghost; ++g) {
+                on_ghost = (fl.centre_px - g->second.centre_px).norm() <= g->second.radius_px + 3.0;
+              }
+              off_ghost += on_ghost ? 0 : 1;
             }
-            res.intruder_declared_flare += declared ? 1 : 0;
+            if (covering == 0) continue;
+            ++res.intruder_declared_flare;
+            res.intruder_declared_off_ghost += off_ghost > 0 ? 1 : 0;
+            res.intruder_hits.push_back(ls.name + " frame " + std::to_string(row.frame_index) +
+                                        " intruder " + vr.intruder_id + ": " +
+                                        (off_ghost > 0 ? "declared a flare"
+                                                       : "under the mask of a true ghost"));
           }
         }
         say("sequential pass: " + ls.name + " / " + cam_spec.id);
@@ -495,7 +512,12 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
      << ", of which on a true ghost: " << res.declared_on_ghosts << "\n";
   md << "- (frame, intruder) pairs with the intruder inside the window: "
      << res.intruder_in_window_frames
-     << "; declared a flare or under the mask: " << res.intruder_declared_flare << "\n\n";
+     << "; declared a flare or under the mask: " << res.intruder_declared_flare
+     << " (declared a flare, no true ghost there: " << res.intruder_declared_off_ghost
+     << "; under the mask of a flare on a true ghost: "
+     << res.intruder_declared_flare - res.intruder_declared_off_ghost << ")\n";
+  for (const auto& h : res.intruder_hits) md << "  - " << h << "\n";
+  md << "\n";
   // Targets of issue 5.
   const auto attitude_ok = [&](const std::string& name) {
     for (const auto& s : res.sweeps) {
@@ -521,8 +543,12 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   }
   md << "| image-based cost <= 5x sun-based (median ms) | " << fmt(ratio, 1) << "x | "
      << (ratio <= 5.0 ? "yes" : "no") << " |\n";
-  md << "| no intruder inside the window declared a flare | " << res.intruder_declared_flare
-     << " of " << res.intruder_in_window_frames << " | "
+  md << "| no intruder inside the window declared a flare | "
+     << res.intruder_declared_off_ghost << " of " << res.intruder_in_window_frames << " | "
+     << (res.intruder_declared_off_ghost == 0 ? "yes" : "no") << " |\n";
+  md << "| ... nor under the mask of a flare on a true ghost (masked, not declared) | "
+     << res.intruder_declared_flare - res.intruder_declared_off_ghost << " of "
+     << res.intruder_in_window_frames << " | "
      << (res.intruder_declared_flare == 0 ? "yes" : "no") << " |\n";
   res.markdown = md.str();
 
@@ -550,7 +576,9 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
                      {"declared_flares", res.declared_flares},
                      {"declared_on_ghosts", res.declared_on_ghosts},
                      {"intruder_in_window", res.intruder_in_window_frames},
-                     {"intruder_declared_flare", res.intruder_declared_flare}};
+                     {"intruder_declared_flare", res.intruder_declared_flare},
+                     {"intruder_declared_off_ghost", res.intruder_declared_off_ghost},
+                     {"intruder_hits", res.intruder_hits}};
   res.json = j;
 
   // Files.

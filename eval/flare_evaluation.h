@@ -82,6 +82,8 @@ struct FlareEvalResult {
   long intruder_in_window_frames =
       0;                             // (frame, intruder) pairs with the intruder inside the window
   long intruder_declared_flare = 0;  // of those, declared a flare (or under the mask)
+  long intruder_declared_off_ghost = 0;  // of those, by a flare on no true ghost
+  std::vector<std::string> intruder_hits;  // "sequence frame N intruder X: why", one per pair
   long sequential_frames = 0;
   long declared_flares = 0;     // flares declared over the sequential pass
   long declared_on_ghosts = 0;  // of those, within a ghost's radius (+ 3 px) of a true ghost

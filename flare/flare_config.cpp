@@ -37,6 +37,15 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "blooming_margin_px", blooming_margin_px, 0.0, 1000.0);
   check_range(e, "sun_disk_min_area_px", sun_disk_min_area_px, 1.0, 1e8);
   check_range(e, "sun_exclusion_factor", sun_exclusion_factor, 1.0, 10.0);
+  check_range(e, "coarse_downsample", coarse_downsample, 1, 16);
+  check_range(e, "coarse_window_factor", coarse_window_factor, 1.0, 20.0);
+  check_range(e, "coarse_block_px", coarse_block_px, 3, 1001);
+  if (coarse_block_px % 2 == 0) e.push_back("coarse_block_px: must be odd");
+  check_range(e, "coarse_threshold_offset", coarse_threshold_offset, 0.0, 255.0);
+  check_range(e, "coarse_min_area_px", coarse_min_area_px, 1.0, 1e8);
+  check_range(e, "coarse_max_area_px", coarse_max_area_px, 1.0, 1e9);
+  if (coarse_max_area_px <= coarse_min_area_px)
+    e.push_back("coarse_max_area_px: must exceed coarse_min_area_px");
   check_range(e, "alpha_threshold_deg", alpha_threshold_deg, 1e-3, 10.0);
   check_range(e, "max_iterations", max_iterations, 1, 50);
   check_range(e, "huber_delta_px", huber_delta_px, 0.1, 1000.0);
@@ -61,11 +70,22 @@ std::vector<std::string> FlareConfig::validate() const {
   return e;
 }
 
-int FlareConfig::fallback_factor(int width_px) const {
-  const double k = scaled(fallback_downsample, width_px);
+namespace {
+// The power of two nearest k (geometrically), from 1 to max.
+int nearest_power_of_two(double k, int max) {
   int f = 1;
-  while (f < 8 && 2.0 * f <= k * std::sqrt(2.0)) f *= 2;  // the power of two nearest k
+  while (f < max && 2.0 * f <= k * std::sqrt(2.0)) f *= 2;
   return f;
+}
+}  // namespace
+
+int FlareConfig::fallback_factor(int width_px) const {
+  return nearest_power_of_two(scaled(fallback_downsample, width_px), 8);
+}
+
+int FlareConfig::coarse_factor(int width_px) const {
+  return coarse_downsample <= 1 ? 1
+                                : nearest_power_of_two(scaled(coarse_downsample, width_px), 16);
 }
 
 int FlareConfig::scaled_odd(int size_px, int width_px) const {

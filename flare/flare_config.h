@@ -30,6 +30,21 @@ struct FlareConfig {
   double sun_disk_min_area_px = 10000.0;  // a saturated blob this large may be the sun [px^2]
   double sun_exclusion_factor = 1.1;      // reject candidates within this x the sun-blob radius
 
+  // Large faint ghosts: a ghost tens of px across at a few grey levels holds the full-resolution
+  // box mean inside it and is not found; a moving one still leaves differences at its rim. After
+  // the refinement, a window coarse_window_factor x w wide about the final line is searched at
+  // 1/coarse_factor resolution (coarse_downsample at the reference width, the nearest power of
+  // two elsewhere; 1 turns it off) with a box of coarse_block_px and an offset of
+  // coarse_threshold_offset (coarse pixels, where the noise is f times lower). Components from
+  // coarse_min_area_px to coarse_max_area_px not covered by a full-resolution candidate join
+  // the candidates (not the fit).
+  int coarse_downsample = 8;
+  double coarse_window_factor = 3.0;
+  int coarse_block_px = 41;               // [coarse px], odd
+  double coarse_threshold_offset = 2.0;   // [grey levels]
+  double coarse_min_area_px = 2400.0;     // at the reference width [px^2]
+  double coarse_max_area_px = 200000.0;   // at the reference width [px^2]
+
   // --- refinement -------------------------------------------------------------------------------
   double alpha_threshold_deg = 0.5;  // iterate while |alpha - alpha_new| exceeds this
   int max_iterations = 6;            // of the window / candidates / fit loop
@@ -95,6 +110,8 @@ struct FlareConfig {
   int scaled_odd(int size_px, int width_px) const;
   // fallback_downsample for an image `width_px` wide: 1, 2, 4 or 8.
   int fallback_factor(int width_px) const;
+  // coarse_downsample for an image `width_px` wide: 1, 2, 4, 8 or 16.
+  int coarse_factor(int width_px) const;
 };
 
 }  // namespace aotrack::flare

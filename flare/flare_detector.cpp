@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "core/angles.h"
@@ -156,6 +157,117 @@ double FlareDetector::reject_near_bright(const SunHint& sun, int image_width) {
   return sun_radius;
 }
 
+void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vector2d& c,
+                                          double alpha_rad, double window_width_px,
+                                          const SunHint& sun) {
+  const int coarsest = cfg_.coarse_factor(image.cols);
+  if (coarsest <= 1) return;
+  const FlareWindow wide{alpha_rad, c, cfg_.coarse_window_factor * window_width_px, image.cols,
+                         image.rows};
+  // The wide window's bounding box, aligned to the coarsest factor, halved down to it (OpenCV's
+  // area resize is fast for a factor of 2): only that region is read at full resolution.
+  cv::Rect box = wide.bounding_box();
+  const int x0 = box.x / coarsest * coarsest;
+  const int y0 = box.y / coarsest * coarsest;
+  box = cv::Rect(x0, y0, (box.x + box.width - x0) / coarsest * coarsest,
+                 (box.y + box.height - y0) / coarsest * coarsest);
+  if (box.width < 3 * coarsest || box.height < 3 * coarsest) return;
+  int levels = 0;
+  for (int f = 2; f <= coarsest; f *= 2, ++levels) {
+    coarse_levels_[static_cast<std::size_t>(levels)].view(box.height / f, box.width / f, CV_8UC1);
+  }
+  // Steep lines cross the box diagonally: halve only the window's columns of each band of rows
+  // (plus a margin of `coarsest` px); the level pixels outside are never read by the strip.
+  const Eigen::Vector2d n = wide.normal();
+  const int band_rows = 8 * coarsest;
+  for (int yb = box.y; yb < box.y + box.height; yb += band_rows) {
+    const int ye = std::min(box.y + box.height, yb + band_rows);
+    int xb = box.x;
+    int xe = box.x + box.width;
+    if (std::abs(n.x()) > 0.3) {
+      double lo = 1e300, hi = -1e300;
+      for (const double y : {yb - 0.5, ye - 0.5}) {
+        for (const double r : {-0.5 * wide.width_px, 0.5 * wide.width_px}) {
+          const double x = c.x() + (r - n.y() * (y - c.y())) / n.x();
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
+        }
+      }
+      xb = std::max(box.x, (static_cast<int>(std::floor(lo)) - coarsest - box.x) / coarsest *
+                                   coarsest + box.x);
+      xe = std::min(box.x + box.width,
+                    (static_cast<int>(std::ceil(hi)) + 2 * coarsest - box.x) / coarsest *
+                            coarsest + box.x);
+      if (xe - xb < coarsest) continue;
+    }
+    cv::Mat src = image(cv::Rect(xb, yb, xe - xb, ye - yb));
+    int level = 0;
+    for (int f = 2; f <= coarsest; f *= 2, ++level) {
+      cv::Mat& whole = coarse_levels_[static_cast<std::size_t>(level)].view();
+      cv::Mat dst = whole(cv::Rect((xb - box.x) / f, (yb - box.y) / f, src.cols / 2, src.rows / 2));
+      cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
+      src = dst;
+    }
+  }
+  const double half = 0.5 * wide.width_px;
+  // Two scales: the coarsest for the largest ghosts, half of it (when > 1) for the mid-sized
+  // ones between it and the full-resolution pass, each with its own size range.
+  for (int f = coarsest, level = levels - 1; f >= std::max(2, coarsest / 2); f /= 2, --level) {
+    const cv::Mat& L = coarse_levels_[static_cast<std::size_t>(level)].view();
+    // Level pixel (i, j) averages image pixels box.tl + f (i, j) .. + f - 1.
+    const Eigen::Vector2d origin(box.x + 0.5 * (f - 1), box.y + 0.5 * (f - 1));
+    const FlareWindow win{alpha_rad, (c - origin) / f, wide.width_px / f, L.cols, L.rows};
+    coarse_strip_.extract(L, win);
+    CandidateParams p = CandidateParams::from_config(cfg_, image.cols);
+    p.block = cfg_.coarse_block_px;
+    p.offset = cfg_.coarse_threshold_offset;
+    p.opening = 3;
+    const double area_scale = static_cast<double>(f * f) / (coarsest * coarsest);
+    const double to_level = 1.0 / (f * f);  // image px^2 to level px^2
+    p.min_area = cfg_.scaled_area(cfg_.coarse_min_area_px, image.cols) * area_scale * to_level;
+    p.max_area = cfg_.scaled_area(cfg_.coarse_max_area_px, image.cols) * area_scale * to_level;
+    p.sun_disk_min_area *= to_level;
+    extractor_.extract(coarse_strip_, p, coarse_cands_, coarse_exclusions_, cfg_.max_elongation);
+    for (auto& k : coarse_cands_) {
+      k.centre_px = origin + f * k.centre_px;
+      k.radius_px *= f;
+      k.area_px *= f * f;
+    }
+    for (auto& e : coarse_exclusions_) {
+      e.centre_px = origin + f * e.centre_px;
+      e.radius_px *= f;
+      e.area_px *= f * f;
+    }
+    reject_clutter(coarse_cands_, cfg_.scaled(cfg_.clutter_radius_px, image.cols),
+                   cfg_.clutter_max_neighbours);
+    // The sun and blooming, from both passes' exclusions, for the coarse candidates only (the
+    // coarse exclusions, e.g. glint on water merged into large areas, do not reject the
+    // full-resolution candidates).
+    std::swap(cands_, coarse_cands_);
+    const std::size_t n_exclusions = exclusions_.size();
+    exclusions_.insert(exclusions_.end(), coarse_exclusions_.begin(), coarse_exclusions_.end());
+    reject_near_bright(sun, image.cols);
+    exclusions_.resize(n_exclusions);
+    std::swap(cands_, coarse_cands_);
+    const std::size_t n_before = cands_.size();
+    for (const FlareCandidate& k : coarse_cands_) {
+      if (k.reject != RejectReason::kNone) continue;
+      // A ghost lies whole inside the wide window; a component the window's edges cut (a bright
+      // band of sky or haze crossing the line) is not one.
+      if (std::abs(wide.offset(k.centre_px)) + k.radius_px > 0.9 * half) continue;
+      // Seen already: a candidate of at least half its size within its radius (the small
+      // pieces of a faint ghost's rim that the full-resolution pass finds do not count).
+      bool seen = false;
+      for (std::size_t i = 0; i < n_before && !seen; ++i) {
+        const FlareCandidate& q = cands_[i];
+        seen = q.reject == RejectReason::kNone && q.radius_px >= 0.5 * k.radius_px &&
+               (q.centre_px - k.centre_px).norm() <= k.radius_px;
+      }
+      if (!seen) cands_.push_back(k);
+    }
+  }
+}
+
 int FlareDetector::fit_passes(const cv::Mat& image, const Eigen::Vector2d& c, double alpha0_rad,
                               const SunHint& sun, FlareResult& r) {
   const CandidateParams params = CandidateParams::from_config(cfg_, image.cols);
@@ -228,6 +340,7 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
       }
     }
   }
+  add_coarse_candidates(image, c, r.alpha_rad, r.window_width_px, sun);
   // The last pass's candidates against the final line.
   const FlareWindow win{r.alpha_rad, c, r.window_width_px, image.cols, image.rows};
   LineFrame line;

@@ -11,9 +11,11 @@
 // scratch buffers, so one detector serves one stage (camera) and calls must not overlap. The
 // per-sequence state lives in the FlareVerifier the caller passes in.
 //
-// Cost: only the window's pixels are read on the sun path (a strip of about w x image diagonal);
-// the image path reads the whole image once, downsampled.
+// Cost: on the sun path only the window's pixels are read at full resolution (a strip of about
+// w x image diagonal), and the coarse pass halves those of a window 3 w wide; the image path
+// reads the whole image once, downsampled.
 
+#include <array>
 #include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
@@ -27,6 +29,7 @@
 #include "flare/flare_window.h"
 #include "flare/image_direction.h"
 #include "flare/line_fit.h"
+#include "flare/scratch_buffer.h"
 #include "flare/sun_in_camera.h"
 
 namespace aotrack::flare {
@@ -72,10 +75,19 @@ class FlareDetector {
                          FlareMethod method) const;
   // Rejects candidates near exclusions and the sun; returns the sun radius found [px].
   double reject_near_bright(const SunHint& sun, int image_width);
+  // Large faint ghosts (FlareConfig coarse_*): candidates of a wider window about the final line
+  // at coarse resolution, appended to cands_ unless a full-resolution candidate covers them.
+  // They do not steer the line; they are verified and masked like the others.
+  void add_coarse_candidates(const cv::Mat& image, const Eigen::Vector2d& c, double alpha_rad,
+                             double window_width_px, const SunHint& sun);
 
   FlareConfig cfg_;
   WindowStrip strip_;
+  WindowStrip coarse_strip_;
+  std::array<ScratchBuffer, 4> coarse_levels_;  // the wide window's box at 1/2 .. 1/16
   CandidateExtractor extractor_;
+  std::vector<FlareCandidate> coarse_cands_;
+  std::vector<ExclusionDisc> coarse_exclusions_;
   ImageDirectionSearch search_;
   std::vector<FlareCandidate> cands_;
   std::vector<ExclusionDisc> exclusions_;

@@ -15,6 +15,45 @@ bool FlareWindow::contains(const Eigen::Vector2d& p) const {
          std::abs(offset(p)) <= 0.5 * width_px;
 }
 
+cv::Rect FlareWindow::bounding_box() const {
+  // The window's part of the image is convex: its vertices are the image corners inside the
+  // band and the points where the band's two edges cross the image's borders.
+  const double x1 = image_width - 0.5;
+  const double y1 = image_height - 0.5;
+  const Eigen::Vector2d n = normal();
+  double lo_x = 1e300, lo_y = 1e300, hi_x = -1e300, hi_y = -1e300;
+  const auto add = [&](const Eigen::Vector2d& p) {
+    lo_x = std::min(lo_x, p.x());
+    hi_x = std::max(hi_x, p.x());
+    lo_y = std::min(lo_y, p.y());
+    hi_y = std::max(hi_y, p.y());
+  };
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(-0.5, -0.5), Eigen::Vector2d(x1, -0.5),
+                                   Eigen::Vector2d(-0.5, y1), Eigen::Vector2d(x1, y1)}) {
+    if (std::abs(offset(q)) <= 0.5 * width_px) add(q);
+  }
+  for (const double r : {-0.5 * width_px, 0.5 * width_px}) {
+    // Points p with n . (p - c) = r on the borders x = const and y = const.
+    for (const double x : {-0.5, x1}) {
+      if (std::abs(n.y()) < 1e-12) continue;
+      const double y = c.y() + (r - n.x() * (x - c.x())) / n.y();
+      if (y >= -0.5 && y <= y1) add({x, y});
+    }
+    for (const double y : {-0.5, y1}) {
+      if (std::abs(n.x()) < 1e-12) continue;
+      const double x = c.x() + (r - n.y() * (y - c.y())) / n.x();
+      if (x >= -0.5 && x <= x1) add({x, y});
+    }
+  }
+  if (lo_x > hi_x) return {};
+  const int x0 = std::max(0, static_cast<int>(std::floor(lo_x + 0.5)));
+  const int y0 = std::max(0, static_cast<int>(std::floor(lo_y + 0.5)));
+  const int xe = std::min(image_width, static_cast<int>(std::ceil(hi_x + 0.5)));
+  const int ye = std::min(image_height, static_cast<int>(std::ceil(hi_y + 0.5)));
+  if (xe <= x0 || ye <= y0) return {};
+  return {x0, y0, xe - x0, ye - y0};
+}
+
 void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
   CV_Assert(image.type() == CV_8UC1 && image.cols == win.image_width &&
             image.rows == win.image_height);

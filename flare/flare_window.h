@@ -36,6 +36,8 @@ struct FlareWindow {
   double offset(const Eigen::Vector2d& p) const { return normal().dot(p - c); }  // r [px]
   double along(const Eigen::Vector2d& p) const { return dir().dot(p - c); }      // [px]
   bool contains(const Eigen::Vector2d& p) const;
+  // The smallest pixel rectangle holding the window's part of the image; empty when it misses.
+  cv::Rect bounding_box() const;
 };
 
 // How the pixels of a thresholded region map to image pixels: region pixel (row r, column c)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/angles.h"
@@ -231,6 +232,47 @@ TEST(FlareDetector, ObservedSunDiskCorrectsAYawError) {
   }
   std::printf("without the observed sun %d of %d cases ended > 3 deg off\n", off_failures, cases);
   EXPECT_GE(off_failures, cases / 2);
+}
+
+// A large faint ghost (here 110 px in radius at 8 grey levels, as the simulator's biggest ones)
+// holds the full-resolution box mean inside it; only its rim's pieces, if anything, stand out
+// there. The coarse pass finds it whole. A brightness step across the line (the brighter sky
+// above a horizon) must not become one: the wide window's edges cut it.
+TEST(FlareDetector, CoarsePassFindsALargeFaintGhost) {
+  test::SyntheticScene s;
+  s.alpha_rad = deg2rad(80.0);
+  s.sun_distance_px = 1000.0;
+  s.ghosts = {{0.4, 12, 40}, {-0.3, 14, 40}, {-0.7, 110, 8}, {-1.1, 10, 45}};
+  cv::Mat img = test::render_scene(s);
+  img.rowRange(0, 600) += cv::Scalar(12);  // a brighter band above row 600, across the line
+  const Eigen::Vector2d big = s.ghost_px(s.ghosts[2]);
+  FlareConfig off_cfg;
+  off_cfg.declare_unverified = true;
+  off_cfg.coarse_downsample = 1;
+  auto off = FlareDetector::create(off_cfg);
+  ASSERT_TRUE(off.ok());
+  auto on = make_detector();
+  const auto sun = test::sun_with_error(s, deg2rad(1.0));
+  const auto near_big = [&](const FlareResult& r) {
+    for (const auto& f : r.flares) {
+      if ((f.centre_px - big).norm() < 15.0 && std::abs(f.radius_px - 110.0) < 25.0) return true;
+    }
+    return false;
+  };
+  auto r = on.detect(img, s.camera(), sun, nullptr);
+  ASSERT_TRUE(r.ok());
+  EXPECT_LT(alpha_error_deg(*r, s), 0.5);
+  EXPECT_TRUE(near_big(*r)) << "the large faint ghost at " << big.transpose();
+  for (const auto& f : r->flares) {
+    const bool at_ghost = std::any_of(s.ghosts.begin(), s.ghosts.end(), [&](const auto& g) {
+      return (f.centre_px - s.ghost_px(g)).norm() <= g.radius_px;
+    });
+    EXPECT_TRUE(at_ghost) << "a flare off every ghost at " << f.centre_px.transpose()
+                          << " radius " << f.radius_px;
+  }
+  auto o = off->detect(img, s.camera(), sun, nullptr);
+  ASSERT_TRUE(o.ok());
+  EXPECT_FALSE(near_big(*o)) << "found without the coarse pass: the test shows nothing";
 }
 
 TEST(FlareDetector, ReportsNotConvergedWithoutCandidates) {
