@@ -31,6 +31,52 @@ std::optional<core::Error> check_image(const cv::Mat& image, const core::CameraM
   return std::nullopt;
 }
 
+// The image's `box` (origin and size multiples of `coarsest`, a power of two) halved down to
+// 1/coarsest into levels[0] (1/2), levels[1] (1/4), ...; returns the number of levels. Only the
+// columns of `win` in each band of rows are halved (plus a margin of `coarsest` px) when the
+// line is not near-horizontal, so that a diagonal window does not halve the whole box; level
+// pixels outside are left as they were and are never read by the window's strip.
+int halve_window_region(const cv::Mat& image, const FlareWindow& win, const cv::Rect& box,
+                        int coarsest, std::array<ScratchBuffer, 4>& levels) {
+  int n_levels = 0;
+  for (int f = 2; f <= coarsest; f *= 2, ++n_levels) {
+    levels[static_cast<std::size_t>(n_levels)].view(box.height / f, box.width / f, CV_8UC1);
+  }
+  const Eigen::Vector2d n = win.normal();
+  const int band_rows = 8 * coarsest;
+  for (int yb = box.y; yb < box.y + box.height; yb += band_rows) {
+    const int ye = std::min(box.y + box.height, yb + band_rows);
+    int xb = box.x;
+    int xe = box.x + box.width;
+    if (std::abs(n.x()) > 0.3) {
+      double lo = 1e300;
+      double hi = -1e300;
+      for (const double y : {yb - 0.5, ye - 0.5}) {
+        for (const double r : {-0.5 * win.width_px, 0.5 * win.width_px}) {
+          const double x = win.c.x() + (r - n.y() * (y - win.c.y())) / n.x();
+          lo = std::min(lo, x);
+          hi = std::max(hi, x);
+        }
+      }
+      xb = std::max(box.x, (static_cast<int>(std::floor(lo)) - coarsest - box.x) / coarsest *
+                                   coarsest + box.x);
+      xe = std::min(box.x + box.width,
+                    (static_cast<int>(std::ceil(hi)) + 2 * coarsest - box.x) / coarsest *
+                            coarsest + box.x);
+      if (xe - xb < coarsest) continue;
+    }
+    cv::Mat src = image(cv::Rect(xb, yb, xe - xb, ye - yb));
+    int level = 0;
+    for (int f = 2; f <= coarsest; f *= 2, ++level) {
+      cv::Mat& whole = levels[static_cast<std::size_t>(level)].view();
+      cv::Mat dst = whole(cv::Rect((xb - box.x) / f, (yb - box.y) / f, src.cols / 2, src.rows / 2));
+      cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
+      src = dst;
+    }
+  }
+  return n_levels;
+}
+
 }  // namespace
 
 core::Result<FlareDetector> FlareDetector::create(const FlareConfig& cfg) {
@@ -172,43 +218,7 @@ void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vec
   box = cv::Rect(x0, y0, (box.x + box.width - x0) / coarsest * coarsest,
                  (box.y + box.height - y0) / coarsest * coarsest);
   if (box.width < 3 * coarsest || box.height < 3 * coarsest) return;
-  int levels = 0;
-  for (int f = 2; f <= coarsest; f *= 2, ++levels) {
-    coarse_levels_[static_cast<std::size_t>(levels)].view(box.height / f, box.width / f, CV_8UC1);
-  }
-  // Steep lines cross the box diagonally: halve only the window's columns of each band of rows
-  // (plus a margin of `coarsest` px); the level pixels outside are never read by the strip.
-  const Eigen::Vector2d n = wide.normal();
-  const int band_rows = 8 * coarsest;
-  for (int yb = box.y; yb < box.y + box.height; yb += band_rows) {
-    const int ye = std::min(box.y + box.height, yb + band_rows);
-    int xb = box.x;
-    int xe = box.x + box.width;
-    if (std::abs(n.x()) > 0.3) {
-      double lo = 1e300, hi = -1e300;
-      for (const double y : {yb - 0.5, ye - 0.5}) {
-        for (const double r : {-0.5 * wide.width_px, 0.5 * wide.width_px}) {
-          const double x = c.x() + (r - n.y() * (y - c.y())) / n.x();
-          lo = std::min(lo, x);
-          hi = std::max(hi, x);
-        }
-      }
-      xb = std::max(box.x, (static_cast<int>(std::floor(lo)) - coarsest - box.x) / coarsest *
-                                   coarsest + box.x);
-      xe = std::min(box.x + box.width,
-                    (static_cast<int>(std::ceil(hi)) + 2 * coarsest - box.x) / coarsest *
-                            coarsest + box.x);
-      if (xe - xb < coarsest) continue;
-    }
-    cv::Mat src = image(cv::Rect(xb, yb, xe - xb, ye - yb));
-    int level = 0;
-    for (int f = 2; f <= coarsest; f *= 2, ++level) {
-      cv::Mat& whole = coarse_levels_[static_cast<std::size_t>(level)].view();
-      cv::Mat dst = whole(cv::Rect((xb - box.x) / f, (yb - box.y) / f, src.cols / 2, src.rows / 2));
-      cv::resize(src, dst, dst.size(), 0, 0, cv::INTER_AREA);
-      src = dst;
-    }
-  }
+  const int levels = halve_window_region(image, wide, box, coarsest, coarse_levels_);
   const double half = 0.5 * wide.width_px;
   // Two scales: the coarsest for the largest ghosts, half of it (when > 1) for the mid-sized
   // ones between it and the full-resolution pass, each with its own size range.

@@ -1,9 +1,10 @@
 // The lens flare window of eq. (1) and its strip: exactly the window's pixels, copied unchanged,
-// at every angle; the flare mask's discs.
+// at every angle; its bounding box; the flare mask's discs.
 #include "flare/flare_window.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 #include <random>
 
@@ -82,6 +83,35 @@ TEST(WindowStrip, HoldsExactlyTheWindowPixelsUnchangedAtEveryAngle) {
     // The strip holds about the window's area, not the image's.
     EXPECT_LT(strip.valid_count(), 1.25 * (inside + 2.0 * std::hypot(w, h)));
   }
+}
+
+// The bounding box holds every window pixel and no more rows or columns than they span.
+TEST(FlareWindow, BoundingBoxIsTheSmallestRectangleOfItsPixels) {
+  for (double alpha_deg : {0.0, 12.0, 35.0, 45.0, 90.0, 118.0, 160.0, 179.5}) {
+    for (const Eigen::Vector2d& c : {Eigen::Vector2d(99.5, 74.5), Eigen::Vector2d(20, 140)}) {
+      const FlareWindow win{core::deg2rad(alpha_deg), c, 30.0, 200, 150};
+      int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+      for (int v = 0; v < 150; ++v) {
+        for (int u = 0; u < 200; ++u) {
+          if (!win.contains({u, v})) continue;
+          x0 = std::min(x0, u);
+          y0 = std::min(y0, v);
+          x1 = std::max(x1, u);
+          y1 = std::max(y1, v);
+        }
+      }
+      const cv::Rect box = win.bounding_box();
+      ASSERT_GE(x1, 0) << alpha_deg;
+      EXPECT_LE(box.x, x0) << alpha_deg;
+      EXPECT_LE(box.y, y0) << alpha_deg;
+      EXPECT_GE(box.x + box.width - 1, x1) << alpha_deg;
+      EXPECT_GE(box.y + box.height - 1, y1) << alpha_deg;
+      EXPECT_LE(x0 - box.x + (box.x + box.width - 1 - x1), 2) << alpha_deg;  // tight to 1 px
+      EXPECT_LE(y0 - box.y + (box.y + box.height - 1 - y1), 2) << alpha_deg;
+    }
+  }
+  const FlareWindow away{0.0, {100, -500}, 30.0, 200, 150};  // a horizontal band above the image
+  EXPECT_TRUE(away.bounding_box().empty());
 }
 
 TEST(WindowStrip, AWindowOutsideTheImageIsEmpty) {
