@@ -16,20 +16,30 @@ void check_range(std::vector<std::string>& errors, const char* key, double v, do
   errors.push_back(s.str());
 }
 
+// check_range on an odd size, and "key: must be odd" when it is even.
+void check_odd_range(std::vector<std::string>& errors, const char* key, int v, int lo, int hi) {
+  check_range(errors, key, v, lo, hi);
+  if (v % 2 == 0) errors.push_back(std::string(key) + ": must be odd");
+}
+
+// "key: must exceed below_key" when v <= below.
+void check_exceeds(std::vector<std::string>& errors, const char* key, double v,
+                   const char* below_key, double below) {
+  if (v <= below) errors.push_back(std::string(key) + ": must exceed " + below_key);
+}
+
 }  // namespace
 
 std::vector<std::string> FlareConfig::validate() const {
   std::vector<std::string> e;
   check_range(e, "reference_width_px", reference_width_px, 16.0, 65536.0);
   check_range(e, "window_width_px", window_width_px, 4.0, 2000.0);
-  check_range(e, "threshold_block_px", threshold_block_px, 3, 1001);
-  if (threshold_block_px % 2 == 0) e.push_back("threshold_block_px: must be odd");
+  check_odd_range(e, "threshold_block_px", threshold_block_px, 3, 1001);
   check_range(e, "threshold_offset", threshold_offset, 0.0, 255.0);
-  check_range(e, "opening_px", opening_px, 1, 31);
-  if (opening_px % 2 == 0) e.push_back("opening_px: must be odd");
+  check_odd_range(e, "opening_px", opening_px, 1, 31);
   check_range(e, "min_area_px", min_area_px, 1.0, 1e6);
   check_range(e, "max_area_px", max_area_px, 1.0, 1e8);
-  if (max_area_px <= min_area_px) e.push_back("max_area_px: must exceed min_area_px");
+  check_exceeds(e, "max_area_px", max_area_px, "min_area_px", min_area_px);
   check_range(e, "max_elongation", max_elongation, 1.0, 100.0);
   check_range(e, "clutter_radius_px", clutter_radius_px, 0.0, 10000.0);
   check_range(e, "clutter_max_neighbours", clutter_max_neighbours, 0, 10000);
@@ -39,13 +49,12 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "sun_exclusion_factor", sun_exclusion_factor, 1.0, 10.0);
   check_range(e, "coarse_downsample", coarse_downsample, 1, 16);
   check_range(e, "coarse_window_factor", coarse_window_factor, 1.0, 20.0);
-  check_range(e, "coarse_block_px", coarse_block_px, 3, 1001);
-  if (coarse_block_px % 2 == 0) e.push_back("coarse_block_px: must be odd");
+  check_odd_range(e, "coarse_block_px", coarse_block_px, 3, 1001);
   check_range(e, "coarse_threshold_offset", coarse_threshold_offset, 0.0, 255.0);
   check_range(e, "coarse_min_area_px", coarse_min_area_px, 1.0, 1e8);
   check_range(e, "coarse_max_area_px", coarse_max_area_px, 1.0, 1e9);
-  if (coarse_max_area_px <= coarse_min_area_px)
-    e.push_back("coarse_max_area_px: must exceed coarse_min_area_px");
+  check_exceeds(e, "coarse_max_area_px", coarse_max_area_px, "coarse_min_area_px",
+                coarse_min_area_px);
   check_range(e, "alpha_threshold_deg", alpha_threshold_deg, 1e-3, 10.0);
   check_range(e, "max_iterations", max_iterations, 1, 50);
   check_range(e, "huber_delta_px", huber_delta_px, 0.1, 1000.0);

@@ -220,6 +220,14 @@ void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vec
   if (box.width < 3 * coarsest || box.height < 3 * coarsest) return;
   const int levels = halve_window_region(image, wide, box, coarsest, coarse_levels_);
   const double half = 0.5 * wide.width_px;
+  // The same parameters in level pixels at both scales: the areas given at the coarsest, so
+  // 4x smaller in image pixels at the finer scale.
+  CandidateParams params = CandidateParams::from_config(cfg_, image.cols);
+  params.block = cfg_.coarse_block_px;
+  params.offset = cfg_.coarse_threshold_offset;
+  params.opening = 3;
+  params.min_area = cfg_.scaled_area(cfg_.coarse_min_area_px, image.cols) / (coarsest * coarsest);
+  params.max_area = cfg_.scaled_area(cfg_.coarse_max_area_px, image.cols) / (coarsest * coarsest);
   // Two scales: the coarsest for the largest ghosts, half of it (when > 1) for the mid-sized
   // ones between it and the full-resolution pass, each with its own size range.
   for (int f = coarsest, level = levels - 1; f >= std::max(2, coarsest / 2); f /= 2, --level) {
@@ -228,15 +236,8 @@ void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vec
     const Eigen::Vector2d origin(box.x + 0.5 * (f - 1), box.y + 0.5 * (f - 1));
     const FlareWindow win{alpha_rad, (c - origin) / f, wide.width_px / f, L.cols, L.rows};
     coarse_strip_.extract(L, win);
-    CandidateParams p = CandidateParams::from_config(cfg_, image.cols);
-    p.block = cfg_.coarse_block_px;
-    p.offset = cfg_.coarse_threshold_offset;
-    p.opening = 3;
-    const double area_scale = static_cast<double>(f * f) / (coarsest * coarsest);
-    const double to_level = 1.0 / (f * f);  // image px^2 to level px^2
-    p.min_area = cfg_.scaled_area(cfg_.coarse_min_area_px, image.cols) * area_scale * to_level;
-    p.max_area = cfg_.scaled_area(cfg_.coarse_max_area_px, image.cols) * area_scale * to_level;
-    p.sun_disk_min_area *= to_level;
+    CandidateParams p = params;
+    p.sun_disk_min_area /= f * f;  // image px^2 to level px^2
     extractor_.extract(coarse_strip_, p, coarse_cands_, coarse_exclusions_, cfg_.max_elongation);
     for (auto& k : coarse_cands_) {
       k.centre_px = origin + f * k.centre_px;

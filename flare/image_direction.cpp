@@ -7,6 +7,18 @@
 #include "core/camera.h"
 
 namespace aotrack::flare {
+namespace {
+
+// src at 1/2, 1/4, 1/8 into halves[0..2] (area averaging).
+void halve(const cv::Mat& src, std::array<cv::Mat, 3>& halves) {
+  const cv::Mat* from = &src;
+  for (cv::Mat& h : halves) {
+    cv::resize(*from, h, cv::Size(from->cols / 2, from->rows / 2), 0, 0, cv::INTER_AREA);
+    from = &h;
+  }
+}
+
+}  // namespace
 
 double window_score(const std::vector<FlareCandidate>& cands, const Eigen::Vector2d& c,
                     double alpha_rad, double half_width_px) {
@@ -93,11 +105,7 @@ void ImageDirectionSearch::extract_global(const cv::Mat& image, const FlareConfi
   // Halvings of the image to 1/kSunFactor (OpenCV's area resize is much faster for a factor of 2
   // than for larger ones); the global candidates at 1/k come from the same chain when k is a
   // power of two.
-  const cv::Mat* src = &image;
-  for (std::size_t i = 0; i < halves_.size(); ++i) {
-    cv::resize(*src, halves_[i], cv::Size(src->cols / 2, src->rows / 2), 0, 0, cv::INTER_AREA);
-    src = &halves_[i];
-  }
+  halve(image, halves_);
   const int k = cfg.fallback_factor(image.cols);
   small_ = k == 1 ? image : halves_[k == 2 ? 0 : k == 4 ? 1 : 2];
   const CandidateParams p = CandidateParams::from_config(cfg, image.cols);
@@ -136,13 +144,7 @@ std::optional<SunBlob> ImageDirectionSearch::find_sun_near(const cv::Mat& image,
   const int x1 = std::min(down(image.cols), down(near_px.x() + radius_px) + f);
   const int y1 = std::min(down(image.rows), down(near_px.y() + radius_px) + f);
   if (x1 - x0 < 2 * f || y1 - y0 < 2 * f) return std::nullopt;
-  const cv::Mat roi = image(cv::Rect(x0, y0, x1 - x0, y1 - y0));
-  const cv::Mat* src = &roi;
-  for (std::size_t i = 0; i < near_halves_.size(); ++i) {
-    cv::resize(*src, near_halves_[i], cv::Size(src->cols / 2, src->rows / 2), 0, 0,
-               cv::INTER_AREA);
-    src = &near_halves_[i];
-  }
+  halve(image(cv::Rect(x0, y0, x1 - x0, y1 - y0)), near_halves_);
   const cv::Mat& tiny = near_halves_.back();
   const CandidateParams p = CandidateParams::from_config(cfg, image.cols);
   std::optional<SunBlob> b =

@@ -21,11 +21,11 @@ double alpha_error_deg(const FlareResult& r, const test::SyntheticScene& s) {
   return rad2deg(core::line_angle_diff(r.alpha_rad, s.alpha_rad));
 }
 
-FlareDetector make_detector(bool declare_unverified = true) {
-  FlareConfig cfg;
-  cfg.declare_unverified = declare_unverified;
+// A detector that declares line-consistent candidates from one frame (no verifier), from cfg.
+FlareDetector make_detector(FlareConfig cfg = {}) {
+  cfg.declare_unverified = true;
   auto d = FlareDetector::create(cfg);
-  EXPECT_TRUE(d.ok());
+  EXPECT_TRUE(d.ok()) << d.error().message;
   return std::move(d).value();
 }
 
@@ -99,11 +99,9 @@ TEST(FlareDetector, NoSearchWhenTheSunIsFarOutsideTheFieldOfView) {
   EXPECT_LE(*in_view->sun_outside_fov_deg, 30.0);
   EXPECT_EQ(in_view->flares.size(), s.ghosts.size());
   FlareConfig always;
-  always.declare_unverified = true;
   always.max_sun_outside_fov_deg = 180.0;
-  auto det_always = FlareDetector::create(always);
-  ASSERT_TRUE(det_always.ok());
-  auto r_always = det_always->detect(img, s.camera(), behind, nullptr);
+  auto det_always = make_detector(always);
+  auto r_always = det_always.detect(img, s.camera(), behind, nullptr);
   ASSERT_TRUE(r_always.ok());
   EXPECT_TRUE(r_always->searched);
   EXPECT_EQ(r_always->flares.size(), s.ghosts.size());
@@ -134,10 +132,8 @@ TEST(FlareDetector, RefinementConvergesFromInitialErrorsOfSeveralDegrees) {
 // line again; without it (sun_search_range_deg = 0) the refinement fails on these cases.
 TEST(FlareDetector, SweepAboutThePredictionRecoversALargeLineError) {
   FlareConfig narrow_cfg;
-  narrow_cfg.declare_unverified = true;
   narrow_cfg.sun_search_range_deg = 0.0;
-  auto narrow = FlareDetector::create(narrow_cfg);
-  ASSERT_TRUE(narrow.ok());
+  auto narrow = make_detector(narrow_cfg);
   auto det = make_detector();
   int narrow_failures = 0;
   int cases = 0;
@@ -160,7 +156,7 @@ TEST(FlareDetector, SweepAboutThePredictionRecoversALargeLineError) {
       EXPECT_TRUE(r->converged) << "alpha " << alpha_true << " error " << err;
       EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true << " error " << err;
       EXPECT_GE(r->flares.size(), 4u);
-      auto n = narrow->detect(img, s.camera(), sun, nullptr);
+      auto n = narrow.detect(img, s.camera(), sun, nullptr);
       ASSERT_TRUE(n.ok());
       EXPECT_FALSE(n->widened);
       if (!n->converged || alpha_error_deg(*n, s) > 2.0) {
@@ -180,15 +176,12 @@ TEST(FlareDetector, SweepAboutThePredictionRecoversALargeLineError) {
 // snap off, the window about the predicted line is searched as before.
 TEST(FlareDetector, ObservedSunDiskCorrectsAYawError) {
   FlareConfig off_cfg;
-  off_cfg.declare_unverified = true;
   off_cfg.sun_snap_deg = 0.0;
   off_cfg.sun_search_range_deg = 0.0;
-  auto off = FlareDetector::create(off_cfg);
-  ASSERT_TRUE(off.ok());
+  auto off = make_detector(off_cfg);
   FlareConfig on_cfg = off_cfg;
   on_cfg.sun_snap_deg = 6.0;
-  auto on = FlareDetector::create(on_cfg);
-  ASSERT_TRUE(on.ok());
+  auto on = make_detector(on_cfg);
   int off_failures = 0;
   int cases = 0;
   for (double alpha_true : {40.0, 125.0}) {
@@ -207,7 +200,7 @@ TEST(FlareDetector, ObservedSunDiskCorrectsAYawError) {
       const auto sun = test::sun_at_pixel(s, predicted);
       const std::string where =
           "alpha " + std::to_string(alpha_true) + " yaw error " + std::to_string(yaw_err);
-      auto r = on->detect(img, s.camera(), sun, nullptr);
+      auto r = on.detect(img, s.camera(), sun, nullptr);
       ASSERT_TRUE(r.ok());
       EXPECT_TRUE(r->sun_observed) << where;
       ASSERT_TRUE(r->sun_px.has_value());
@@ -215,7 +208,7 @@ TEST(FlareDetector, ObservedSunDiskCorrectsAYawError) {
       EXPECT_TRUE(r->converged) << where;
       EXPECT_LT(alpha_error_deg(*r, s), 0.5) << where;
       EXPECT_GE(r->flares.size(), 4u) << where;
-      auto o = off->detect(img, s.camera(), sun, nullptr);
+      auto o = off.detect(img, s.camera(), sun, nullptr);
       ASSERT_TRUE(o.ok());
       EXPECT_FALSE(o->sun_observed);
       if (alpha_error_deg(*o, s) > 3.0) ++off_failures;
@@ -224,7 +217,7 @@ TEST(FlareDetector, ObservedSunDiskCorrectsAYawError) {
     s.sun_disk_radius_px = 0;
     const cv::Mat hidden = test::render_scene(s);
     const auto sun = test::sun_at_pixel(s, s.sun_px() + Eigen::Vector2d(0.07 * fx, 0.0));
-    auto r = on->detect(hidden, s.camera(), sun, nullptr);
+    auto r = on.detect(hidden, s.camera(), sun, nullptr);
     ASSERT_TRUE(r.ok());
     EXPECT_FALSE(r->sun_observed);
     EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_initial_rad, sun.line.alpha_rad)), 0.0,
@@ -247,10 +240,8 @@ TEST(FlareDetector, CoarsePassFindsALargeFaintGhost) {
   img.rowRange(0, 600) += cv::Scalar(12);  // a brighter band above row 600, across the line
   const Eigen::Vector2d big = s.ghost_px(s.ghosts[2]);
   FlareConfig off_cfg;
-  off_cfg.declare_unverified = true;
   off_cfg.coarse_downsample = 1;
-  auto off = FlareDetector::create(off_cfg);
-  ASSERT_TRUE(off.ok());
+  auto off = make_detector(off_cfg);
   auto on = make_detector();
   const auto sun = test::sun_with_error(s, deg2rad(1.0));
   const auto near_big = [&](const FlareResult& r) {
@@ -270,7 +261,7 @@ TEST(FlareDetector, CoarsePassFindsALargeFaintGhost) {
     EXPECT_TRUE(at_ghost) << "a flare off every ghost at " << f.centre_px.transpose()
                           << " radius " << f.radius_px;
   }
-  auto o = off->detect(img, s.camera(), sun, nullptr);
+  auto o = off.detect(img, s.camera(), sun, nullptr);
   ASSERT_TRUE(o.ok());
   EXPECT_FALSE(near_big(*o)) << "found without the coarse pass: the test shows nothing";
 }
