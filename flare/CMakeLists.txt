@@ -7,6 +7,7 @@ add_library(aotrack_flare
   flare_config.cpp
   flare_result.cpp
   flare_window.cpp
+  run_components.cpp
   flare_candidates.cpp
   line_fit.cpp
   image_direction.cpp

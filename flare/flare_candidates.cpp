@@ -1,6 +1,5 @@
 #include "flare/flare_candidates.h"
 
-#include <cstring>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
@@ -101,11 +100,10 @@ void CandidateExtractor::label_and_measure(const cv::Mat& grey, const CandidateP
                                            std::vector<FlareCandidate>& candidates,
                                            std::vector<ExclusionDisc>& exclusions,
                                            double max_elongation) {
-  // Labels only (OpenCV's statistics pass is serial and slow); one pass of ours gathers the
-  // moments of every component.
+  // The components as runs (the window is mostly background); one pass over the runs' pixels
+  // gathers the moments of every component.
   const cv::Mat& bin = bin_.view();
-  cv::Mat& labels = labels_.view(bin.rows, bin.cols, CV_32SC1);
-  const int n = cv::connectedComponents(bin, labels, 8, CV_32S);
+  const int n = components_.label(bin);
   const cv::Mat& mean = mean_.view();
   moments_.assign(static_cast<std::size_t>(n), Moments{});
   for (auto& m : moments_) {
@@ -113,26 +111,13 @@ void CandidateExtractor::label_and_measure(const cv::Mat& grey, const CandidateP
     m.x1 = m.y1 = std::numeric_limits<int>::min();
   }
   const auto sat = static_cast<std::uint8_t>(std::clamp(p.saturation, 0, 255));
-  for (int r = 0; r < labels.rows; ++r) {
-    const int* l = labels.ptr<int>(r);
-    const std::uint8_t* b = bin.ptr<std::uint8_t>(r);
-    const std::uint8_t* g = grey.ptr<std::uint8_t>(r);
-    const std::uint8_t* mu = mean.ptr<std::uint8_t>(r);
-
-    for (int c = 0; c < labels.cols; ++c) {
-      // Most of the window is background: skip 8 clear mask bytes at a time.
-      if ((c & 7) == 0 && c + 8 <= labels.cols) {
-        std::uint64_t word = 0;
-        std::memcpy(&word, b + c, sizeof(word));
-        if (word == 0) {
-          c += 7;
-          continue;
-        }
-      }
-      if (l[c] == 0) continue;
-      Moments& m = moments_[static_cast<std::size_t>(l[c])];
+  for (const PixelRun& run : components_.runs()) {
+    const std::uint8_t* g = grey.ptr<std::uint8_t>(run.row);
+    const std::uint8_t* mu = mean.ptr<std::uint8_t>(run.row);
+    Moments& m = moments_[static_cast<std::size_t>(run.label)];
+    for (int c = run.c0; c < run.c1; ++c) {
       const std::int64_t x = c;
-      const std::int64_t y = r + (map.col_shift != nullptr ? map.col_shift[c] : 0);
+      const std::int64_t y = run.row + (map.col_shift != nullptr ? map.col_shift[c] : 0);
       const double d = std::max(0, static_cast<int>(g[c]) - static_cast<int>(mu[c]));
       ++m.n;
       m.nsat += g[c] >= sat ? 1 : 0;
@@ -144,14 +129,14 @@ void CandidateExtractor::label_and_measure(const cv::Mat& grey, const CandidateP
       m.sd += d;
       m.sdx += d * static_cast<double>(x);
       m.sdy += d * static_cast<double>(y);
-      m.x0 = std::min(m.x0, c);
-      m.x1 = std::max(m.x1, c);
       m.y0 = std::min(m.y0, static_cast<int>(y));
       m.y1 = std::max(m.y1, static_cast<int>(y));
     }
+    m.x0 = std::min(m.x0, run.c0);
+    m.x1 = std::max(m.x1, run.c1 - 1);
   }
   const double pixel_area = map.scale * map.scale;
-  for (int k = 1; k < n; ++k) {
+  for (int k = 0; k < n; ++k) {
     const Moments& m = moments_[static_cast<std::size_t>(k)];
     const double area = static_cast<double>(m.n) * pixel_area;
     if (area < p.min_area) continue;

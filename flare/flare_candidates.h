@@ -18,6 +18,7 @@
 #include "flare/flare_config.h"
 #include "flare/flare_result.h"
 #include "flare/flare_window.h"
+#include "flare/run_components.h"
 #include "flare/scratch_buffer.h"
 
 namespace aotrack::flare {
@@ -57,7 +58,7 @@ class CandidateExtractor {
                      std::vector<ExclusionDisc>& exclusions, double max_elongation);
 
  private:
-  // Per-component sums over one pass of the labels, in region coordinates.
+  // Per-component sums over one pass of the runs, in region coordinates.
   struct Moments {
     std::int64_t n = 0, nsat = 0;
     std::int64_t sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
@@ -70,11 +71,11 @@ class CandidateExtractor {
                          std::vector<FlareCandidate>& candidates,
                          std::vector<ExclusionDisc>& exclusions, double max_elongation);
 
-  ScratchBuffer mean_, bin_, tmp_, labels_;
+  ScratchBuffer mean_, bin_, tmp_;
+  RunComponents components_;
   cv::Mat kernel_;
   int kernel_size_ = 0;
   std::vector<Moments> moments_;
-  std::vector<int> zero_shift_;
 };
 
 // Marks as kClutter every candidate (still kNone) with more than `max_neighbours` other

@@ -107,11 +107,11 @@ void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
   const int ncols = last - first + 1;
   // Gather into a tall buffer, one row per image line t = first + i (then one transpose into
   // the wide strip). Steep lines: each tall row is a contiguous piece of an image row. Flat
-  // lines: each tall row is a piece of an image column, gathered image row by image row (a
-  // column walk would touch a new page per pixel); an image row v covers the tall rows whose
-  // offset is in [v - nrows + 1, v], a contiguous range since the offsets are monotonic.
+  // lines: each tall row is a piece of an image column; a column walk would touch a new cache
+  // line per pixel, so blocks of kFlatBlock columns are transposed whole (the image rows their
+  // pieces span: at most nrows + kFlatBlock, the offsets change by at most 1 per column) and
+  // each piece is copied out of its transposed row.
   cv::Mat& tall = tall_.view(ncols, nrows, CV_8UC1);
-  cv::Mat& tall_valid = tall_valid_.view(ncols, nrows, CV_8UC1);
   if (steep_) {
     for (int i = 0; i < ncols; ++i) {
       const auto k = static_cast<std::size_t>(i);
@@ -121,21 +121,23 @@ void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
                   static_cast<std::size_t>(hi_[k] - lo_[k]));
     }
   } else {
-    const bool increasing = offset_.back() >= offset_.front();
-    const auto tall_step = static_cast<std::ptrdiff_t>(tall.step[0]);
-    std::uint8_t* tall_data = tall.data;
-    for (int v = 0; v < image.rows; ++v) {
-      const auto lo_it = std::partition_point(offset_.begin(), offset_.end(), [&](int off) {
-        return increasing ? off + nrows - 1 < v : off > v;
-      });
-      const auto hi_it = std::partition_point(lo_it, offset_.end(), [&](int off) {
-        return increasing ? off <= v : off + nrows - 1 >= v;
-      });
-      const auto ia = static_cast<int>(lo_it - offset_.begin());
-      const auto ib = static_cast<int>(hi_it - offset_.begin());
-      const std::uint8_t* src = image.ptr<std::uint8_t>(v) + first;
-      for (int i = ia; i < ib; ++i) {
-        tall_data[i * tall_step + (v - offset_[static_cast<std::size_t>(i)])] = src[i];
+    constexpr int kFlatBlock = 64;
+    for (int i0 = 0; i0 < ncols; i0 += kFlatBlock) {
+      const int i1 = std::min(ncols, i0 + kFlatBlock);
+      int r0 = image.rows;
+      int r1 = 0;
+      for (int i = i0; i < i1; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        r0 = std::min(r0, offset_[k] + lo_[k]);
+        r1 = std::max(r1, offset_[k] + hi_[k]);
+      }
+      cv::Mat& block = flat_block_.view(i1 - i0, r1 - r0, CV_8UC1);
+      cv::transpose(image(cv::Rect(first + i0, r0, i1 - i0, r1 - r0)), block);
+      for (int i = i0; i < i1; ++i) {
+        const auto k = static_cast<std::size_t>(i);
+        std::memcpy(tall.ptr<std::uint8_t>(i) + lo_[k],
+                    block.ptr<std::uint8_t>(i - i0) + (offset_[k] + lo_[k] - r0),
+                    static_cast<std::size_t>(hi_[k] - lo_[k]));
       }
     }
   }
@@ -146,12 +148,16 @@ void WindowStrip::extract(const cv::Mat& image, const FlareWindow& win) {
     std::uint8_t* dst = tall.ptr<std::uint8_t>(i);
     if (lo > 0) std::memset(dst, dst[lo], static_cast<std::size_t>(lo));
     if (hi < nrows) std::memset(dst + hi, dst[hi - 1], static_cast<std::size_t>(nrows - hi));
-    std::uint8_t* v = tall_valid.ptr<std::uint8_t>(i);
-    std::memset(v, 0, static_cast<std::size_t>(nrows));
-    std::memset(v + lo, 255, static_cast<std::size_t>(hi - lo));
   }
   cv::transpose(tall, pixels_.view(nrows, ncols, CV_8UC1));
-  cv::transpose(tall_valid, valid_.view(nrows, ncols, CV_8UC1));
+  // valid (row j, column i) = j in [lo_i, hi_i): all set, then the few clipped pixels cleared.
+  cv::Mat& valid = valid_.view(nrows, ncols, CV_8UC1);
+  valid.setTo(255);
+  for (int i = 0; i < ncols; ++i) {
+    const auto k = static_cast<std::size_t>(i);
+    for (int j = 0; j < lo_[k]; ++j) valid.at<std::uint8_t>(j, i) = 0;
+    for (int j = hi_[k]; j < nrows; ++j) valid.at<std::uint8_t>(j, i) = 0;
+  }
 }
 
 long WindowStrip::valid_count() const {

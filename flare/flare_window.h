@@ -78,7 +78,7 @@ class WindowStrip {
   }
 
  private:
-  ScratchBuffer pixels_, valid_, tall_, tall_valid_;
+  ScratchBuffer pixels_, valid_, tall_, flat_block_;
   bool steep_ = true;
   int first_ = 0;             // image row (steep) or column (flat) of strip column 0
   std::vector<int> offset_;   // per strip column: image column (steep) or row of strip row 0

@@ -4,5 +4,6 @@ aotrack_add_test(flare_sun_in_camera_test SOURCES sun_in_camera_test.cpp LIBS ao
 aotrack_add_test(flare_detector_test SOURCES flare_detector_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_verifier_test SOURCES flare_verifier_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_window_test SOURCES flare_window_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_run_components_test SOURCES run_components_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_line_fit_test SOURCES line_fit_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_config_test SOURCES flare_config_test.cpp LIBS aotrack_flare)
