@@ -134,6 +134,8 @@ void CandidateExtractor::label_and_measure(const cv::Mat& grey, const CandidateP
     }
     m.x0 = std::min(m.x0, run.c0);
     m.x1 = std::max(m.x1, run.c1 - 1);
+    m.first_row = m.first_row || run.row == 0;
+    m.last_row = m.last_row || run.row == bin.rows - 1;
   }
   const double pixel_area = map.scale * map.scale;
   for (int k = 0; k < n; ++k) {
@@ -176,6 +178,8 @@ void CandidateExtractor::label_and_measure(const cv::Mat& grey, const CandidateP
     // A uniform disc of radius R has variance R^2 / 4 along every axis.
     c.radius_px = 2.0 * std::sqrt(l1) * map.scale;
     if (c.elongation > max_elongation) c.reject = RejectReason::kElongated;
+    // On a strip (col_shift set) the first and last rows are the window's two edges.
+    if (map.col_shift != nullptr) c.window_edges = (m.first_row ? 1 : 0) + (m.last_row ? 1 : 0);
     c.weight = component_weight(c, p.offset);
     candidates.push_back(c);
   }

@@ -64,6 +64,7 @@ class CandidateExtractor {
     std::int64_t sx = 0, sy = 0, sxx = 0, sxy = 0, syy = 0;
     double sd = 0, sdx = 0, sdy = 0;     // grey level above the local mean, and its moments
     int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // bounding box, inclusive
+    bool first_row = false, last_row = false;  // reaches the region's first / last row
   };
   void threshold(const cv::Mat& grey, const CandidateParams& p, const WindowStrip* strip);
   void open(int size);

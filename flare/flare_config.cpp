@@ -68,6 +68,7 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "sun_prior_range_deg", sun_prior_range_deg, 0.0, 90.0);
   check_range(e, "sun_search_range_deg", sun_search_range_deg, 0.0, 90.0);
   check_range(e, "sun_snap_deg", sun_snap_deg, 0.0, 45.0);
+  check_range(e, "cut_fit_weight", cut_fit_weight, 0.0, 1.0);
   check_range(e, "max_sun_outside_fov_deg", max_sun_outside_fov_deg, 0.0, 180.0);
   check_range(e, "accept_distance_px", accept_distance_px, 0.5, 1000.0);
   check_range(e, "verify_min_frames", verify_min_frames, 1, 100);

@@ -48,6 +48,12 @@ struct FlareConfig {
   // --- refinement -------------------------------------------------------------------------------
   double alpha_threshold_deg = 0.5;  // iterate while |alpha - alpha_new| exceeds this
   int max_iterations = 6;            // of the window / candidates / fit loop
+  // A candidate that one edge of the window cuts has its centroid pulled inward by the cut, and
+  // clutter crossing the window (a cloud's edge, a ridge) drags the line toward itself a little
+  // more each pass: the window walks along it. Such candidates weigh this much in the fit (1: as
+  // any other; 0: not at all, which also loses the far ghosts a large attitude error leaves
+  // half outside the window). 0..1.
+  double cut_fit_weight = 0.25;
   double huber_delta_px = 12.0;      // Huber scale of the perpendicular residual [px]
   double max_step_deg = 8.0;         // largest change of alpha accepted from one fit
   int min_fit_candidates = 2;        // fewer candidates: keep alpha, report not converged

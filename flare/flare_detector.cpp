@@ -300,7 +300,9 @@ int FlareDetector::fit_passes(const cv::Mat& image, const Eigen::Vector2d& c, do
     r.iterations = it;
     points_.clear();
     for (const auto& cand : cands_) {
-      if (cand.reject == RejectReason::kNone) points_.push_back({cand.centre_px, cand.weight});
+      if (cand.reject != RejectReason::kNone) continue;
+      const double w = cand.weight * (cand.window_edges == 1 ? cfg_.cut_fit_weight : 1.0);
+      if (w > 0.0) points_.push_back({cand.centre_px, w});
     }
     fitted = static_cast<int>(points_.size());
     if (fitted < cfg_.min_fit_candidates) break;

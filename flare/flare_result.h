@@ -46,6 +46,8 @@ struct FlareCandidate {
   double weight = 0.0;              // weight in the line fit and the sweep
   double offset_px = 0.0;           // signed perpendicular distance to the line [px]
   double m = 0.0;                   // position along the line, see the header comment
+  int window_edges = 0;             // how many of the window's two edges it reaches (0..2; 0
+                                    // for the image path's whole-image components)
   RejectReason reject = RejectReason::kNone;
 };
 

@@ -26,6 +26,7 @@ TEST(FlareConfig, NamesEveryViolatedKeyWithItsRange) {
   c.fine_step_deg = 5.0;
   c.coarse_step_deg = 2.0;
   c.max_area_px = 5.0;
+  c.cut_fit_weight = 1.5;
   const auto e = c.validate();
   EXPECT_TRUE(mentions(e, "window_width_px"));
   EXPECT_TRUE(mentions(e, "threshold_block_px"));
@@ -33,6 +34,7 @@ TEST(FlareConfig, NamesEveryViolatedKeyWithItsRange) {
   EXPECT_TRUE(mentions(e, "alpha_threshold_deg"));
   EXPECT_TRUE(mentions(e, "fine_step_deg"));
   EXPECT_TRUE(mentions(e, "max_area_px"));
+  EXPECT_TRUE(mentions(e, "cut_fit_weight"));
   EXPECT_FALSE(mentions(e, "huber_delta_px"));
   bool has_range = false;
   for (const auto& s : e) has_range |= s.find("outside [4, 2000]") != std::string::npos;

@@ -170,6 +170,64 @@ TEST(FlareDetector, SweepAboutThePredictionRecoversALargeLineError) {
   EXPECT_GE(narrow_failures, cases / 2);
 }
 
+// Adds a smooth dome a (1 - r^2 / R^2) inside radius R about p (a cloud puff: concave, so the
+// adaptive threshold finds its whole middle).
+void add_dome(cv::Mat& img, const Eigen::Vector2d& p, double radius, double a) {
+  for (int y = std::max(0, static_cast<int>(p.y() - radius));
+       y <= std::min(img.rows - 1, static_cast<int>(p.y() + radius)); ++y) {
+    for (int x = std::max(0, static_cast<int>(p.x() - radius));
+         x <= std::min(img.cols - 1, static_cast<int>(p.x() + radius)); ++x) {
+      const double r2 = (Eigen::Vector2d(x, y) - p).squaredNorm() / (radius * radius);
+      if (r2 >= 1.0) continue;
+      auto& v = img.at<std::uint8_t>(y, x);
+      v = static_cast<std::uint8_t>(std::min(255.0, v + a * (1.0 - r2)));
+    }
+  }
+}
+
+// Bright clutter that one edge of the window cuts (cloud puffs beside the line) leaves
+// candidates whose centroids the cut pulls into the window; at full weight they drag the line
+// toward them pass after pass (3.6 deg at alpha = 100 here). At the default cut_fit_weight (0.25)
+// they barely move it. Printed: the errors both ways.
+TEST(FlareDetector, ClutterCutByTheWindowEdgeDoesNotDragTheLine) {
+  FlareConfig full_cfg;
+  full_cfg.cut_fit_weight = 1.0;
+  auto full = make_detector(full_cfg);
+  auto def = make_detector();
+  int dragged = 0;
+  int cases = 0;
+  for (double alpha_true : {35.0, 100.0}) {
+    for (double side : {-1.0, 1.0}) {
+      test::SyntheticScene s;
+      s.alpha_rad = deg2rad(alpha_true);
+      s.sun_distance_px = 2200;
+      s.ghosts = test::ghost_chain();
+      s.seed = static_cast<unsigned>(alpha_true + side);
+      // Cloud puffs beside the line: smooth domes 40 px in radius, brightest in the middle,
+      // centred 50 px to one side, so that the edge of the 120 px window cuts each one.
+      cv::Mat img = test::render_scene(s);
+      const Eigen::Vector2d d(std::cos(s.alpha_rad), -std::sin(s.alpha_rad));
+      const Eigen::Vector2d n(std::sin(s.alpha_rad), std::cos(s.alpha_rad));
+      for (double along : {200.0, 330.0, 460.0, 590.0, 720.0, 850.0}) {
+        add_dome(img, s.c() + along * d + side * 50.0 * n, 40.0, 90.0);
+      }
+      const auto sun = test::sun_with_error(s, 0.0);
+      auto a = full.detect(img, s.camera(), sun, nullptr);
+      auto b = def.detect(img, s.camera(), sun, nullptr);
+      ASSERT_TRUE(a.ok() && b.ok());
+      ++cases;
+      const double e_full = alpha_error_deg(*a, s);
+      const double e_def = alpha_error_deg(*b, s);
+      std::printf("alpha %.0f side %+.0f: error %.2f deg at full weight, %.2f deg at %.2f\n",
+                  alpha_true, side, e_full, e_def, def.config().cut_fit_weight);
+      if (e_full > 1.0) ++dragged;
+      EXPECT_LT(e_def, 0.5) << "alpha " << alpha_true << " side " << side;
+    }
+  }
+  // The case is real: at full weight the clutter drags the line in most of them.
+  EXPECT_GE(dragged, cases / 2);
+}
+
 // A yaw error moves the predicted sun image sideways by about the error's angle; with the sun
 // near the image centre that turns the predicted line by several times the error. The sun's disk,
 // found near the prediction (sun_snap_deg), gives the line back; without the disk, or with the
