@@ -12,7 +12,8 @@
 // (|sin alpha| >= |cos alpha|) strip column i is image row first + i and strip row j is image
 // column offset[i] + j; for a flat line strip column i is image column first + i and strip row j
 // is image row offset[i] + j. Each strip pixel is an image pixel (no interpolation), neighbours
-// stay neighbours (adjacent columns shift by at most one row), and only window pixels are read.
+// stay neighbours (adjacent columns shift by at most one row), and only the window's pixels are
+// read (for a flat line, the rows they span in each block of 64 columns: at most w + 64 px).
 // Strip pixels outside the image repeat the nearest in-image pixel of their column and are 0 in
 // valid().
 
