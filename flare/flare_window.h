@@ -13,7 +13,7 @@
 // column offset[i] + j; for a flat line strip column i is image column first + i and strip row j
 // is image row offset[i] + j. Each strip pixel is an image pixel (no interpolation), neighbours
 // stay neighbours (adjacent columns shift by at most one row), and only the window's pixels are
-// read (for a flat line, the rows they span in each block of 64 columns: at most w + 64 px).
+// read (for a flat line, every image row they span within each block of 64 columns).
 // Strip pixels outside the image repeat the nearest in-image pixel of their column and are 0 in
 // valid().
 
