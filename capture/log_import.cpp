@@ -2,6 +2,7 @@
 #include "capture/log_import.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <optional>
 
 #include "config/sequence_yaml.h"
@@ -14,7 +15,13 @@ double suggest_max_gap_s(const std::vector<core::UtcNs>& times) {
   std::vector<double> d;
   d.reserve(times.size() - 1);
   for (std::size_t i = 1; i < times.size(); ++i) {
-    if (times[i] > times[i - 1]) d.push_back(static_cast<double>(times[i] - times[i - 1]) * 1e-9);
+    // The difference of two int64 times can overflow int64 (found by fuzz_ulog: a GPS time
+    // near -8e18 ns); in uint64 it is exact whenever times[i] > times[i - 1].
+    if (times[i] > times[i - 1]) {
+      const std::uint64_t dt =
+          static_cast<std::uint64_t>(times[i]) - static_cast<std::uint64_t>(times[i - 1]);
+      d.push_back(static_cast<double>(dt) * 1e-9);
+    }
   }
   if (d.empty()) return 1.0;
   std::nth_element(d.begin(), d.begin() + static_cast<std::ptrdiff_t>(d.size() / 2), d.end());

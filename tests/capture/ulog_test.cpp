@@ -178,6 +178,14 @@ TEST(Ulog, TimestampsOutsideTheUtcRangeAreSkipped) {
   EXPECT_EQ(m->rows_rejected, 1);
 }
 
+TEST(LogImport, SuggestedGapOfTimesFarApartDoesNotOverflow) {
+  // Found by fuzz_ulog: consecutive samples 9.6e18 ns apart (a GPS time near -8e18 ns), whose
+  // int64 difference overflowed. The median interval decides; the huge one is just the largest.
+  const std::vector<core::UtcNs> t{-7'970'149'207'962'304'000LL, 1'600'000'000'400'000'000LL,
+                                   1'600'000'000'500'000'000LL, 1'600'000'000'600'000'000LL};
+  EXPECT_DOUBLE_EQ(suggest_max_gap_s(t), 2.5 * 0.1);
+}
+
 TEST(Ulog, MissingTopicsAreClearErrors) {
   UlogBuilder b;
   b.format(test::kAttitudeFormat).subscribe(1, "vehicle_attitude");
