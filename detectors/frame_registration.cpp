@@ -113,6 +113,17 @@ void pool_any(const cv::Mat& mask, int level, cv::Size size, cv::Mat& out,
   }
 }
 
+// K R K^-1 for the rotation without roll about the optical axis that moves the principal point
+// by `shift` [px].
+Eigen::Matrix3d rotation_homography_moving_centre(const Eigen::Matrix3d& K,
+                                                  const Eigen::Vector2d& shift) {
+  const Eigen::Vector3d to(shift.x() / K(0, 0), shift.y() / K(1, 1), 1.0);
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), to).toRotationMatrix();
+  Eigen::Matrix3d H = K * R * K.inverse();
+  return H / H(2, 2);
+}
+
 Eigen::Matrix3d level_scale(int level) {
   const double k = std::ldexp(1.0, -level);
   Eigen::Matrix3d s;
@@ -176,13 +187,14 @@ bool FrameRegistration::phase(int level, const RegistrationParams& p, Eigen::Mat
     r.note += s.str();
     return false;
   }
-  // t_(x) = iw_(x + t) with t = -d: the current level pixel x sits at x + t of the pre-warped
-  // previous level.
-  Eigen::Matrix3d E = Eigen::Matrix3d::Identity();
-  E(0, 2) = -d.x;
-  E(1, 2) = -d.y;
-  const Eigen::Matrix3d H_new = S.inverse() * E.inverse() * S * H;
-  r.phase_shift_px = {-d.x / S(0, 0), -d.y / S(1, 1)};
+  // t_(x) = iw_(x + t) with t = -d: the pre-warped previous frame's content must move by d
+  // (full resolution: d / 2^level). Applied as the camera rotation that moves the principal
+  // point by that much, not as an image translation: the refinement after it is a rotation, and
+  // a translation left in H would stay there (a rotation moves the corners (1 + u^2) times as
+  // far as the centre: a 6 px shift at 1500 px focal length left ~1.5 px at the corners).
+  const Eigen::Vector2d shift(d.x / S(0, 0), d.y / S(1, 1));
+  const Eigen::Matrix3d H_new = rotation_homography_moving_centre(K_, shift) * H;
+  r.phase_shift_px = -shift;
   r.phase_response = response;
   if (!accept(H_new, p, r, "phase")) return false;
   H = H_new;
@@ -354,6 +366,7 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
   double cutoff = std::numeric_limits<double>::infinity();
   double corr = 0.0;
   double sigma_corner = std::numeric_limits<double>::infinity();
+  Eigen::Matrix3d rotation_cov = Eigen::Matrix3d::Zero();
   for (int it = 0; it < p.max_iterations; ++it) {
     ++r.iterations;
     const Eigen::Matrix3d M = HL_inv * W;
@@ -415,6 +428,7 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
     if (!dw.allFinite()) return fail(Outcome::kNoTexture, "singular");
     // Standard error of the displacement at the corners: residual variance through A^-1.
     const Eigen::Matrix3d C = (e2 / ne) * ldlt.solve(Eigen::Matrix3d::Identity());
+    rotation_cov = C;
     sigma_corner = 0.0;
     for (double x : {0.0, cur.cols - 1.0}) {
       for (double y : {0.0, cur.rows - 1.0}) {
@@ -489,6 +503,8 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
   if (!accept(H_new, p, r, stage)) return Outcome::kRejected;
   H = H_new;
   r.far_only = far_only;
+  r.aligned = true;
+  r.rotation_cov = 0.5 * (rotation_cov + rotation_cov.transpose());
   return Outcome::kAccepted;
 }
 

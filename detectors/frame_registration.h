@@ -53,6 +53,12 @@ struct RegistrationResult {
   double texture = 0.0;         // weakest-direction gradient energy / noise's, last run
   int iterations = 0;          // Gauss-Newton iterations, all levels
   bool far_only = false;       // the last accepted level used the far field only
+  // True when an image alignment level was accepted: H is then measured from the images, and
+  // rotation_cov is the covariance of its last accepted level's small-angle rotation about the
+  // camera axes (x right, y down, z forward) from the residuals through the Gauss-Newton normal
+  // matrix [rad^2]. It counts the noise only (not lens distortion or parallax).
+  bool aligned = false;
+  Eigen::Matrix3d rotation_cov = Eigen::Matrix3d::Zero();
 };
 
 class FrameRegistration {

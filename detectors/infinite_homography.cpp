@@ -1,6 +1,7 @@
 #include "detectors/infinite_homography.h"
 
 #include <Eigen/Dense>
+#include <cmath>
 
 namespace aotrack::detectors {
 
@@ -15,6 +16,19 @@ Eigen::Matrix3d infinite_homography(const core::CameraModel& camera,
   const Eigen::Matrix3d K = camera.K();
   Eigen::Matrix3d H = K * R_current_previous * K.inverse();
   return H / H(2, 2);
+}
+
+std::optional<Eigen::Matrix3d> rotation_from_infinite_homography(const core::CameraModel& camera,
+                                                                 const Eigen::Matrix3d& H) {
+  const Eigen::Matrix3d K = camera.K();
+  Eigen::Matrix3d M = K.inverse() * H * K;
+  const double det = M.determinant();
+  if (!M.allFinite() || !(std::abs(det) > 1e-12)) return std::nullopt;
+  M /= std::cbrt(det);  // det(R) = 1; also fixes the sign of a negated H
+  const Eigen::JacobiSVD<Eigen::Matrix3d> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  Eigen::Matrix3d R = svd.matrixU() * svd.matrixV().transpose();
+  if (R.determinant() < 0) return std::nullopt;
+  return R;
 }
 
 Eigen::Vector2d apply_homography(const Eigen::Matrix3d& H, const Eigen::Vector2d& p) {

@@ -6,6 +6,7 @@
 // Pinhole only: lens distortion is not modelled here (it is small over one frame's motion).
 
 #include <Eigen/Core>
+#include <optional>
 
 #include "core/camera.h"
 #include "core/rotation.h"
@@ -20,6 +21,12 @@ Eigen::Matrix3d camera_rotation_between(const Eigen::Matrix3d& R_CB,
 // H = K R K^-1 (previous pixel -> current pixel), normalised so that H(2, 2) = 1.
 Eigen::Matrix3d infinite_homography(const core::CameraModel& camera,
                                     const Eigen::Matrix3d& R_current_previous);
+
+// The inverse of infinite_homography: the rotation R (previous camera frame -> current) nearest
+// to K^-1 H K in the Frobenius sense (H's scale removed, the result orthonormalised by SVD), for a
+// homography measured from images. nullopt when H is singular or not finite.
+std::optional<Eigen::Matrix3d> rotation_from_infinite_homography(const core::CameraModel& camera,
+                                                                 const Eigen::Matrix3d& H);
 
 // Applies a homography to a pixel.
 Eigen::Vector2d apply_homography(const Eigen::Matrix3d& H, const Eigen::Vector2d& p);

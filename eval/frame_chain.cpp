@@ -384,6 +384,13 @@ core::Status FrameChain::detect_diff(FrameSet& set) {
         detectors::camera_rotation_between(lane.model.R_CB(), *cf.prev_R_BN, R_BN);
     auto r = m.diff->detect(cur, prev, lane.model, R_cp, lane.diff_state, cf.diff);
     if (!r) return core::Error{"differencing, camera " + lane.spec->id + ": " + r.error().message};
+    cf.image_rotation.reset();
+    if (r->registration.aligned) {
+      if (auto R = detectors::rotation_from_infinite_homography(lane.model, r->registration.H)) {
+        cf.image_rotation =
+            tracking::ImageRotation{cf.prev_index, *R, r->registration.rotation_cov};
+      }
+    }
   }
   m.add_time("diff", t0);
   return core::ok_status();
@@ -405,6 +412,7 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
     cd.detections = cf.morph;
     cd.detections.insert(cd.detections.end(), cf.diff.begin(), cf.diff.end());
     cd.flare = cf.flare;
+    cd.image_rotation = cf.image_rotation;
     m.st.morph_detections += static_cast<std::int64_t>(cf.morph.size());
     m.st.diff_detections += static_cast<std::int64_t>(cf.diff.size());
     in.cameras.push_back(std::move(cd));
@@ -413,6 +421,12 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
   if (!r) return r.error();
   m.st.measurements += r->stats.measurements;
   m.st.masked_measurements += r->stats.masked_measurements;
+  if (r->stats.attitude_valid) {
+    ++m.st.frames_attitude_valid;
+    m.st.frames_attitude_aided += r->stats.attitude_aided;
+    m.st.frames_attitude_gate_failed += r->stats.attitude_gate_failed;
+    m.st.attitude_sigma_sum_deg += r->stats.attitude_sigma_deg;
+  }
   m.st.track_lines += static_cast<std::int64_t>(r->tracks.size());
   ++m.st.frames;
   m.add_time("track", t0);

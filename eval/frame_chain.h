@@ -32,6 +32,7 @@
 #include "flare/flare_result.h"
 #include "terrain/horizon.h"
 #include "tracking/track_report.h"
+#include "tracking/tracker_input.h"
 
 namespace aotrack::eval {
 
@@ -48,6 +49,9 @@ struct CameraFrame {
   std::optional<Eigen::Matrix3d> prev_R_BN;
   std::int64_t prev_index = -1;
   std::vector<core::Detection> morph, diff;
+  // The rotation since prev_index that the differencing detector's registration measured from
+  // the images (the tracker's attitude aiding); empty when it did not align the images.
+  std::optional<tracking::ImageRotation> image_rotation;
 };
 
 struct FrameSet {

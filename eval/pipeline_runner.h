@@ -58,6 +58,12 @@ struct PipelineRunStats {
   std::int64_t masked_measurements = 0;
   std::int64_t frames_with_flares = 0;  // camera-frames where the flare stage declared a flare
   std::int64_t frames_without_meta = 0;
+  // Frames whose attitude the images' rotation aided (tracking/attitude_aiding.h), and the sum
+  // over the frames with a valid attitude of its largest axis sigma [deg].
+  std::int64_t frames_attitude_aided = 0;
+  std::int64_t frames_attitude_gate_failed = 0;  // the aiding's chi2 gate restarted it
+  std::int64_t frames_attitude_valid = 0;
+  double attitude_sigma_sum_deg = 0.0;
   std::int64_t track_lines = 0;
   std::string terrain;                      // what the sky mask and ground filter used
   std::map<std::string, StageTime> stages;  // "read", "sky", "flare", "morph", "diff", "track"

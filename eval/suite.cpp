@@ -160,6 +160,12 @@ RunFigures run_one(const fs::path& seq, const SequenceTruth& truth, bool lff,
                    {"masked_measurements", st->masked_measurements},
                    {"frames_with_flares", st->frames_with_flares},
                    {"frames_without_meta", st->frames_without_meta},
+                   {"frames_attitude_aided", st->frames_attitude_aided},
+                   {"frames_attitude_gate_failed", st->frames_attitude_gate_failed},
+                   {"attitude_sigma_mean_deg",
+                    st->frames_attitude_valid ? st->attitude_sigma_sum_deg /
+                                                    static_cast<double>(st->frames_attitude_valid)
+                                              : 0.0},
                    {"wall_s", f.seconds}};
   for (const auto& [name, t] : st->stages) j["pipeline"]["stage_mean_ms"][name] = t.mean_ms();
   write_file(run_dir / "eval.json", j.dump(2) + "\n");

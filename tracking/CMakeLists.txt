@@ -6,6 +6,7 @@ add_library(aotrack_tracking
   association.cpp
   tracking_config.cpp
   measurement_noise.cpp
+  attitude_aiding.cpp
   fusion.cpp
   track.cpp
   filter_geometry.cpp

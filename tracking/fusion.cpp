@@ -57,7 +57,8 @@ double combined_score(const std::vector<const core::Detection*>& members) {
 
 std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& cameras,
                                          const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
-                                         const NoiseConfig& noise, FusionStats* stats) {
+                                         const NoiseConfig& noise,
+                                         const Eigen::Matrix3d& attitude_cov, FusionStats* stats) {
   FusionStats local;
   FusionStats& st = stats ? *stats : local;
   st = {};
@@ -105,7 +106,7 @@ std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& ca
       }
       const Eigen::Matrix3d R_NC = R_BN.transpose() * cam.camera.R_CB().transpose();
       o.m.ray_ned = (R_NC * o.ray_cam).normalized();
-      o.m.cov_ned = bearing_covariance_ned(*cov_cam, o.ray_cam, cam.camera, R_BN, noise);
+      o.m.cov_ned = bearing_covariance_ned(*cov_cam, o.ray_cam, cam.camera, R_BN, attitude_cov);
       objects.push_back(std::move(o));
     }
   }

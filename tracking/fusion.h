@@ -30,9 +30,12 @@ struct FusionStats {
   int cross_camera_merges = 0;  // objects merged in step 3
 };
 
-// R_BN: the frame's attitude (NED -> body).
+// R_BN: the frame's attitude (NED -> body); attitude_cov: its covariance about the body axes
+// [rad^2] (tracking/measurement_noise.h).
 std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& cameras,
                                          const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
-                                         const NoiseConfig& noise, FusionStats* stats = nullptr);
+                                         const NoiseConfig& noise,
+                                         const Eigen::Matrix3d& attitude_cov,
+                                         FusionStats* stats = nullptr);
 
 }  // namespace aotrack::tracking

@@ -16,6 +16,7 @@
 #include "tracking/fusion.h"
 #include "tracking/ground_filter.h"
 #include "tracking/measurement.h"
+#include "tracking/measurement_noise.h"
 #include "tracking/static_filter.h"
 #include "tracking/terrain_query.h"
 
@@ -26,6 +27,13 @@ std::string join_errors(const std::vector<std::string>& errors) {
   std::string s = "invalid tracking configuration: ";
   for (std::size_t i = 0; i < errors.size(); ++i) s += (i ? "; " : "") + errors[i];
   return s;
+}
+
+const TrackingConfig& validated(const TrackingConfig& config) {
+  if (const auto errors = config.validate(); !errors.empty()) {
+    throw std::invalid_argument(join_errors(errors));
+  }
+  return config;
 }
 
 double seconds(core::UtcNs dt) { return static_cast<double>(dt) * 1e-9; }
@@ -39,11 +47,9 @@ int keep_rank(const Track& t) {
 }  // namespace
 
 Tracker::Tracker(const TrackingConfig& config, std::shared_ptr<TerrainQuery> terrain)
-    : config_(config), terrain_(std::move(terrain)) {
-  if (const auto errors = config_.validate(); !errors.empty()) {
-    throw std::invalid_argument(join_errors(errors));
-  }
-}
+    : config_(validated(config)),
+      terrain_(std::move(terrain)),
+      aiding_(config_.attitude_aiding, attitude_covariance(config_.noise)) {}
 
 int Tracker::camera_slot(const std::string& id, const core::CameraModel& model) {
   for (std::size_t i = 0; i < camera_ids_.size(); ++i) {
@@ -89,8 +95,17 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
   st.attitude_valid = frame.meta.attitude_valid;
   if (frame.meta.attitude_valid) {
-    R_BN = frame.meta.q_BN.normalized().toRotationMatrix();
-    meas = fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise);
+    const AidedAttitude att =
+        aiding_.update(frame.frame_index, frame.meta.q_BN.normalized().toRotationMatrix(),
+                       frame.cameras);
+    R_BN = att.R_BN;
+    st.attitude_aided = att.aided;
+    st.attitude_gate_failed = att.gate_failed;
+    st.attitude_sigma_deg =
+        core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
+    meas = fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise, att.cov);
+  } else {
+    aiding_.reset();
   }
   st.measurements = static_cast<int>(meas.size());
   const bool lff = config_.flare_filter.enabled;
@@ -295,7 +310,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   }
 
   for (const Track& t : tracks_) {
-    out.tracks.push_back(report(t, frame));
+    out.tracks.push_back(
+        report(t, frame, frame.meta.attitude_valid ? std::optional<Eigen::Matrix3d>(R_BN) : std::nullopt));
     if (t.status == TrackStatus::kDeleted) ++st.deleted_tracks;
   }
   std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
@@ -434,7 +450,8 @@ std::optional<Tracker::ArtifactPrediction> Tracker::predict_artifact(
   return std::nullopt;
 }
 
-TrackReport Tracker::report(const Track& t, const TrackerInput& frame) const {
+TrackReport Tracker::report(const Track& t, const TrackerInput& frame,
+                            const std::optional<Eigen::Matrix3d>& R_BN) const {
   TrackReport r;
   r.frame_index = frame.frame_index;
   r.utc_ns = frame.utc_ns;
@@ -455,9 +472,8 @@ TrackReport Tracker::report(const Track& t, const TrackerInput& frame) const {
   if (t.hit_this_frame) {
     r.pixel = t.last_pixel;
     r.pixel_measured = true;
-  } else if (frame.meta.attitude_valid) {
-    const Eigen::Matrix3d R_CN =
-        camera_models_[slot].R_CB() * frame.meta.q_BN.normalized().toRotationMatrix();
+  } else if (R_BN) {
+    const Eigen::Matrix3d R_CN = camera_models_[slot].R_CB() * *R_BN;
     r.pixel = project_ned(camera_models_[slot], R_CN, r.bearing_ned);
   }
   r.score = t.score;

@@ -3,7 +3,9 @@
 //
 // Per frame, in order:
 //  1. predict every track to the frame's time (tracking/bearing_filter.h);
-//  2. fuse the detections (tracking/fusion.h) into NED measurements with the frame's attitude;
+//  2. fuse the detections (tracking/fusion.h) into NED measurements with the frame's attitude,
+//     aided by the images' frame-to-frame rotation (tracking/attitude_aiding.h) and with that
+//     estimate's covariance;
 //  3. gate by Mahalanobis distance and assign by global nearest neighbour (association.h);
 //  4. update the assigned tracks; a measurement inside the flare mask (lens flare filter on)
 //     updates no track and starts none, but is remembered by the track it was assigned to;
@@ -30,6 +32,7 @@
 #include <vector>
 
 #include "core/result.h"
+#include "tracking/attitude_aiding.h"
 #include "tracking/track.h"
 #include "tracking/track_report.h"
 #include "tracking/tracker_input.h"
@@ -64,10 +67,13 @@ class Tracker {
                                                      const std::vector<int>& frame_camera,
                                                      const Eigen::Matrix3d& R_BN) const;
   void run_filters(Track& t, std::int64_t frame_index);
-  TrackReport report(const Track& t, const TrackerInput& frame) const;
+  // R_BN: the frame's (aided) attitude, or empty without a valid one.
+  TrackReport report(const Track& t, const TrackerInput& frame,
+                     const std::optional<Eigen::Matrix3d>& R_BN) const;
 
   TrackingConfig config_;
   std::shared_ptr<TerrainQuery> terrain_;
+  AttitudeAiding aiding_;
   std::vector<Track> tracks_;
   std::vector<std::string> camera_ids_;
   std::vector<core::CameraModel> camera_models_;

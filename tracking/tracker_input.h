@@ -3,8 +3,10 @@
 // its model, the detections of both detectors and (when the flare stage ran) its flare result.
 // Time comes in with the frame; the tracker has no clock of its own. Plain values.
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,17 @@
 
 namespace aotrack::tracking {
 
+// The rotation of one camera between its previous frame and this one, measured from the images
+// (the differencing detector's registration). It lets the tracker take the frame-to-frame
+// jitter out of the attitude source (tracking/attitude_aiding.h).
+struct ImageRotation {
+  std::int64_t previous_frame_index = -1;  // the frame it was measured from
+  // Previous camera axes -> current camera axes.
+  Eigen::Matrix3d R_current_previous = Eigen::Matrix3d::Identity();
+  // Of its small-angle error about the camera axes [rad^2].
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+};
+
 struct CameraDetections {
   std::string camera_id;
   core::CameraModel camera;                 // intrinsics and R_CB
@@ -23,6 +36,9 @@ struct CameraDetections {
   // The flare stage's result for this camera and frame; null when it did not run (no flare
   // filter, or a camera without flare processing).
   std::shared_ptr<const flare::FlareResult> flare;
+  // The camera's rotation since its previous frame from the images; empty when not measured
+  // (first frame, differencing off, too little texture).
+  std::optional<ImageRotation> image_rotation;
 };
 
 struct TrackerInput {

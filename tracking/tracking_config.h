@@ -21,16 +21,35 @@ struct FusionConfig {
 
 struct NoiseConfig {
   double pixel_sigma_px = 0.7;  // centroid noise of one detection, per image axis [px]
-  // Attitude uncertainty (roll, pitch, yaw of R_BN, 1 sigma, small-angle errors about the body
-  // axes), including the camera mount's [deg]. Added to every measurement's covariance.
-  double roll_sigma_deg = 0.03;
-  double pitch_sigma_deg = 0.03;
-  double yaw_sigma_deg = 0.05;
+  // The attitude source's noise per frame (roll, pitch, yaw of R_BN, 1 sigma, small-angle
+  // errors about the body axes), including the camera mount's [deg]: the covariance of every
+  // measurement when the attitude is not image-aided, and the source's weight in the aiding
+  // (attitude_aiding below). The simulator's IMU: 0.1 deg white per sample.
+  double roll_sigma_deg = 0.1;
+  double pitch_sigma_deg = 0.1;
+  double yaw_sigma_deg = 0.1;
   // Bearing acceleration noise (white angular acceleration, 1 sigma over 1 s) [deg/s^2]:
   // the spectral density is q = sigma^2 * 1 s.
   double accel_sigma_dps2 = 0.3;
   // Standard deviation of the bearing rate of a new track, per axis [deg/s].
   double initial_rate_sigma_dps = 1.0;
+};
+
+// Image-aided attitude (tracking/attitude_aiding.h): the rotation between consecutive frames
+// that the differencing detector's registration measured from the images takes the attitude
+// source's frame-to-frame jitter out of the frame attitude; the noise's roll/pitch/yaw sigmas
+// are then the source's noise per frame.
+struct AttitudeAidingConfig {
+  bool enabled = true;
+  // Added to each measured rotation's standard error in quadrature, per axis, as an image
+  // displacement at the focal length: what its noise-only covariance (~0.03 px) misses: the
+  // translation's parallax of clouds and terrain, lens distortion. On the G1000 sequence
+  // (1648 x 1236) the rotations' errors were 0.24 / 0.57 / 0.25 px rms about x / y / z [px].
+  double registration_floor_px = 0.5;
+  // Chi^2 gate (3 dof; 16.27 = 99.9 %) on the source's attitude against the image-propagated
+  // one, and on each camera's rotation against the cameras' mean; beyond it the estimate
+  // restarts from the source.
+  double gate_chi2 = 16.27;
 };
 
 struct GatingConfig {
@@ -118,6 +137,7 @@ struct FlareFilterConfig {
 struct TrackingConfig {
   FusionConfig fusion;
   NoiseConfig noise;
+  AttitudeAidingConfig attitude_aiding;
   GatingConfig gating;
   LifecycleConfig lifecycle;
   StaticFilterConfig static_filter;

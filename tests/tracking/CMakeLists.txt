@@ -6,3 +6,4 @@ aotrack_add_test(tracking_fusion_test SOURCES fusion_test.cpp LIBS aotrack_track
 aotrack_add_test(tracking_lifecycle_test SOURCES lifecycle_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_filters_test SOURCES filters_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_track_json_test SOURCES track_json_test.cpp LIBS aotrack_tracking)
+aotrack_add_test(tracking_attitude_aiding_test SOURCES attitude_aiding_test.cpp LIBS aotrack_tracking)

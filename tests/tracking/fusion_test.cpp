@@ -25,7 +25,7 @@ TEST(Fusion, MergesBothDetectorsOnOneObjectAndKeepsSeparateObjectsApart) {
   const FusionConfig fc;
   const NoiseConfig nc;
   FusionStats st;
-  const auto m = fuse_detections({c}, Eigen::Matrix3d::Identity(), fc, nc, &st);
+  const auto m = fuse_detections({c}, Eigen::Matrix3d::Identity(), fc, nc, attitude_covariance(nc), &st);
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(st.detections, 3);
   const Measurement& both = m[0].detection_count == 2 ? m[0] : m[1];
@@ -52,7 +52,8 @@ TEST(Fusion, MergesOneObjectSeenByTwoOverlappingCameras) {
   cams[1].camera = right;
   cams[1].detections = {detection_at(right, test::pixel_of(right, meta, d_ned), 7.0)};
   FusionStats st;
-  const auto m = fuse_detections(cams, R_BN, FusionConfig{}, NoiseConfig{}, &st);
+  const auto m = fuse_detections(cams, R_BN, FusionConfig{}, NoiseConfig{},
+                                 attitude_covariance(NoiseConfig{}), &st);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(st.cross_camera_merges, 1);
   ASSERT_EQ(m[0].views.size(), 2u);
@@ -71,7 +72,7 @@ TEST(Fusion, MeasurementCovarianceIsPixelNoisePlusAttitude) {
   ASSERT_TRUE(cov_cam);
   const Eigen::Vector3d ray = *cam.pixel_to_ray(centre);
   const Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d c = bearing_covariance_ned(*cov_cam, ray, cam, R_BN, nc);
+  Eigen::Matrix3d c = bearing_covariance_ned(*cov_cam, ray, cam, R_BN, attitude_covariance(nc));
   const Eigen::Vector3d fwd(1, 0, 0);  // the optical axis in NED at zero attitude
   Eigen::Matrix2d t = project_covariance(frame_around(fwd), c);
   EXPECT_NEAR(t(0, 0), 1.0 / (f * f), 1e-3 / (f * f));
@@ -79,12 +80,12 @@ TEST(Fusion, MeasurementCovarianceIsPixelNoisePlusAttitude) {
   // Looking forward, pitch and yaw errors move the ray; roll does not.
   nc.pixel_sigma_px = 1e-9;
   nc.yaw_sigma_deg = 0.1;
-  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN, nc);
+  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN, attitude_covariance(nc));
   t = project_covariance(frame_around(fwd), c);
   EXPECT_NEAR(t.trace(), std::pow(core::deg2rad(0.1), 2), 1e-12);
   nc.yaw_sigma_deg = 0.0;
   nc.roll_sigma_deg = 0.1;
-  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN, nc);
+  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN, attitude_covariance(nc));
   EXPECT_LT(project_covariance(frame_around(fwd), c).trace(), 1e-12);
 }
 

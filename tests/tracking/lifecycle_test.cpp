@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 #include "scene.h"
 #include "tracking/bearing.h"
 #include "tracking/tracker.h"
@@ -135,6 +139,55 @@ TEST(Lifecycle, FramesWithoutAttitudeUseNoDetections) {
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(r->tracks.empty());
   EXPECT_FALSE(r->stats.attitude_valid);
+}
+
+// The attitude source jitters by 0.1 deg while the camera and the target stand still; the images'
+// rotation between frames (here exactly none) takes the jitter out of the frame attitude, so the
+// track's bearing follows the target instead of the jitter.
+TEST(Lifecycle, TheImagesRotationTakesTheAttitudeJitterOutOfTheBearings) {
+  const core::CameraModel cam = make_camera();
+  const Eigen::Vector3d target = ned_from_azel(core::deg2rad(5.0), core::deg2rad(2.0));
+  auto run = [&](bool aiding, int& aided_frames) {
+    TrackingConfig c;
+    c.attitude_aiding.enabled = aiding;
+    Tracker tracker(c);
+    double err2 = 0.0;
+    int n = 0;
+    aided_frames = 0;
+    for (int k = 0; k < 60; ++k) {
+      const core::UtcNs t = kT0 + k * kFrameNs;
+      const core::FrameMeta truth = meta_at(t, {}, ownship_at(0.0, 0.0));
+      // A deterministic +-0.1 deg jitter in pitch and yaw.
+      const double j = ((k * 7) % 5 - 2) * 0.05;
+      const core::FrameMeta source =
+          meta_at(t, core::EulerZYX::from_deg(0.0, j, -j), ownship_at(0.0, 0.0));
+      TrackerInput in = frame_input(k, source, cam, {detection_at(cam, pixel_of(cam, truth, target))});
+      if (k > 0) {
+        ImageRotation ir;
+        ir.previous_frame_index = k - 1;
+        const double s = 0.05 / cam.K()(0, 0);
+        ir.cov = s * s * Eigen::Matrix3d::Identity();
+        in.cameras[0].image_rotation = ir;
+      }
+      auto out = tracker.process(in);
+      EXPECT_TRUE(out);
+      if (!out) return 0.0;
+      aided_frames += out->stats.attitude_aided;
+      if (k < 20 || out->tracks.empty()) continue;
+      const double e = std::acos(std::clamp(out->tracks.front().bearing_ned.dot(target), -1.0, 1.0));
+      err2 += e * e;
+      ++n;
+    }
+    EXPECT_GT(n, 30);
+    return core::rad2deg(std::sqrt(err2 / std::max(n, 1)));
+  };
+  int aided = 0, unaided = 0;
+  const double with = run(true, aided);
+  const double without = run(false, unaided);
+  std::printf("bearing rms error: %.4f deg aided, %.4f deg from the source alone\n", with, without);
+  EXPECT_EQ(aided, 59);
+  EXPECT_EQ(unaided, 0);
+  EXPECT_LT(with, 0.5 * without);
 }
 
 TEST(Lifecycle, InvalidConfigIsRefusedWithTheKey) {

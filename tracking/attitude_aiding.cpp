@@ -1,0 +1,111 @@
+#include "tracking/attitude_aiding.h"
+
+#include <Eigen/Dense>
+#include <Eigen/Geometry>
+#include <cmath>
+
+namespace aotrack::tracking {
+namespace {
+
+Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
+Eigen::Matrix3d exp_so3(const Eigen::Vector3d& w) {
+  const double a = w.norm();
+  if (!(a > 0)) return Eigen::Matrix3d::Identity();
+  return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
+}
+
+Eigen::Matrix3d symmetric(const Eigen::Matrix3d& m) { return 0.5 * (m + m.transpose()); }
+
+// The nearest rotation matrix (re-orthonormalised after products of many updates).
+Eigen::Matrix3d orthonormal(const Eigen::Matrix3d& R) {
+  return Eigen::Quaterniond(R).normalized().toRotationMatrix();
+}
+
+}  // namespace
+
+AttitudeAiding::AttitudeAiding(const AttitudeAidingConfig& config,
+                               const Eigen::Matrix3d& source_cov)
+    : config_(config), source_cov_(source_cov) {}
+
+AidedAttitude AttitudeAiding::restart(std::int64_t frame_index, const Eigen::Matrix3d& R_BN_source,
+                                      bool gate_failed) {
+  have_ = true;
+  last_index_ = frame_index;
+  R_ = R_BN_source;
+  P_ = source_cov_;
+  AidedAttitude a;
+  a.R_BN = R_;
+  a.cov = P_;
+  a.gate_failed = gate_failed;
+  return a;
+}
+
+AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matrix3d& R_BN_source,
+                                     const std::vector<CameraDetections>& cameras) {
+  if (!config_.enabled || !have_) return restart(frame_index, R_BN_source, false);
+
+  // The cameras' rotations from the last updated frame, in body axes: D = R_BC R_cam R_CB.
+  struct BodyRotation {
+    Eigen::Matrix3d D;
+    Eigen::Matrix3d info;
+  };
+  std::vector<BodyRotation> rotations;
+  for (const CameraDetections& c : cameras) {
+    if (!c.image_rotation || c.image_rotation->previous_frame_index != last_index_) continue;
+    const ImageRotation& ir = *c.image_rotation;
+    const Eigen::Matrix3d R_CB = c.camera.R_CB();
+    const double floor_rad = config_.registration_floor_px / c.camera.K()(0, 0);
+    const Eigen::Matrix3d Q = symmetric(R_CB.transpose() * ir.cov * R_CB) +
+                              floor_rad * floor_rad * Eigen::Matrix3d::Identity();
+    const Eigen::LDLT<Eigen::Matrix3d> ldlt(Q);
+    if (ldlt.info() != Eigen::Success || !ir.R_current_previous.allFinite()) continue;
+    rotations.push_back(BodyRotation{R_CB.transpose() * ir.R_current_previous * R_CB,
+                                     ldlt.solve(Eigen::Matrix3d::Identity())});
+  }
+  if (rotations.empty()) return restart(frame_index, R_BN_source, false);
+
+  // Their information-weighted mean about the first one, and each one's gate against it.
+  const Eigen::Matrix3d D0 = rotations.front().D;
+  Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
+  for (const BodyRotation& r : rotations) {
+    info += r.info;
+    weighted += r.info * log_so3(r.D * D0.transpose());
+  }
+  const Eigen::Matrix3d Q = symmetric(info.inverse());
+  const Eigen::Vector3d mean = Q * weighted;
+  if (rotations.size() > 1) {
+    for (const BodyRotation& r : rotations) {
+      const Eigen::Vector3d d = log_so3(r.D * D0.transpose()) - mean;
+      if (d.dot(r.info * d) > config_.gate_chi2) return restart(frame_index, R_BN_source, true);
+    }
+  }
+  const Eigen::Matrix3d D = exp_so3(mean) * D0;
+
+  // Predict, then update with the source.
+  const Eigen::Matrix3d R_pred = orthonormal(D * R_);
+  const Eigen::Matrix3d P_pred = symmetric(D * P_ * D.transpose() + Q);
+  const Eigen::Vector3d y = log_so3(R_BN_source * R_pred.transpose());
+  const Eigen::Matrix3d S = P_pred + source_cov_;
+  const Eigen::LDLT<Eigen::Matrix3d> s_ldlt(S);
+  if (s_ldlt.info() != Eigen::Success || !(y.dot(s_ldlt.solve(y)) <= config_.gate_chi2)) {
+    return restart(frame_index, R_BN_source, true);
+  }
+  const Eigen::Matrix3d G = s_ldlt.solve(P_pred).transpose();  // P S^-1 (both symmetric)
+  R_ = orthonormal(exp_so3(G * y) * R_pred);
+  P_ = symmetric((Eigen::Matrix3d::Identity() - G) * P_pred);
+  last_index_ = frame_index;
+
+  AidedAttitude a;
+  a.R_BN = R_;
+  a.cov = P_;
+  a.aided = true;
+  a.cameras_used = static_cast<int>(rotations.size());
+  return a;
+}
+
+}  // namespace aotrack::tracking
