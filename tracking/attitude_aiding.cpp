@@ -62,7 +62,12 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
     const Eigen::Matrix3d Q = symmetric(R_CB.transpose() * ir.cov * R_CB) +
                               floor_rad * floor_rad * Eigen::Matrix3d::Identity();
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(Q);
-    if (ldlt.info() != Eigen::Success || !ir.R_current_previous.allFinite()) continue;
+    // A rotation without a usable covariance (not finite, or singular with a zero floor) is
+    // not used.
+    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(Q.diagonal().minCoeff() > 0) ||
+        !Q.allFinite() || !ir.R_current_previous.allFinite()) {
+      continue;
+    }
     rotations.push_back(BodyRotation{R_CB.transpose() * ir.R_current_previous * R_CB,
                                      ldlt.solve(Eigen::Matrix3d::Identity())});
   }

@@ -6,6 +6,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "scene.h"
@@ -142,6 +143,25 @@ TEST(AttitudeAiding, ARotationFromAnotherFrameIsNotUsed) {
   const AidedAttitude a = aiding.update(3, true_R_BN(3), {c});
   EXPECT_FALSE(a.aided);
   EXPECT_EQ(a.cameras_used, 0);
+}
+
+TEST(AttitudeAiding, ARotationWithoutAUsableCovarianceIsNotUsed) {
+  AttitudeAidingConfig no_floor;
+  no_floor.registration_floor_px = 0.0;
+  AttitudeAiding aiding(no_floor, attitude_covariance(source_noise()));
+  aiding.update(0, true_R_BN(0), {});
+  CameraDetections c = camera_with_rotation(1);
+  c.image_rotation->cov.setZero();
+  const AidedAttitude a = aiding.update(1, true_R_BN(1), {c});
+  EXPECT_FALSE(a.aided);
+  EXPECT_FALSE(a.gate_failed);  // skipped as unusable, not a NaN through the gate
+  EXPECT_TRUE(a.R_BN.allFinite());
+  CameraDetections n = camera_with_rotation(2);
+  n.image_rotation->cov(0, 0) = std::numeric_limits<double>::quiet_NaN();
+  const AidedAttitude b = aiding.update(2, true_R_BN(2), {n});
+  EXPECT_FALSE(b.aided);
+  EXPECT_FALSE(b.gate_failed);
+  EXPECT_TRUE(aiding.update(3, true_R_BN(3), {camera_with_rotation(3)}).aided);
 }
 
 TEST(AttitudeAiding, ABiasedRegistrationFailsTheGateAndTheSourceBoundsTheError) {
