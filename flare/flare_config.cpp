@@ -75,6 +75,7 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "verify_gate_px", verify_gate_px, 0.1, 1000.0);
   check_range(e, "verify_gate_motion_fraction", verify_gate_motion_fraction, 0.0, 2.0);
   check_range(e, "verify_max_offset_drift_px", verify_max_offset_drift_px, 0.0, 1000.0);
+  check_range(e, "verify_gate_radius_fraction", verify_gate_radius_fraction, 0.0, 2.0);
   check_range(e, "verify_max_missed", verify_max_missed, 0, 100);
   check_range(e, "mask_margin_px", mask_margin_px, 0.0, 1000.0);
   return e;

@@ -94,6 +94,11 @@ struct FlareConfig {
   double verify_gate_px = 6.0;       // distance from the line-predicted position accepted [px]
   double verify_gate_motion_fraction = 0.2;  // plus this fraction of the predicted motion
   double verify_max_offset_drift_px = 12.0;  // drift of the offset from the line over a track [px]
+  // Both the gate and the drift limit grow by this fraction of the smaller of the track's and the
+  // candidate's radius: a large faint ghost's centre is measured from whatever part of it stands
+  // above the noise and jumps by a good part of its radius from frame to frame (a 33 px ghost:
+  // ~20 px), while an aircraft-sized candidate (a few px) keeps the tight gate. 0..2
+  double verify_gate_radius_fraction = 0.75;
   int verify_max_missed = 2;                 // frames a track may be missing before it is dropped
   bool declare_unverified = false;           // single-frame use: declare line-consistent candidates
 

@@ -9,6 +9,7 @@ FlareVerifier::FlareVerifier(const FlareConfig& cfg, int image_width)
     : gate_px_(cfg.scaled(cfg.verify_gate_px, image_width)),
       gate_motion_fraction_(cfg.verify_gate_motion_fraction),
       max_offset_drift_px_(cfg.scaled(cfg.verify_max_offset_drift_px, image_width)),
+      gate_radius_fraction_(cfg.verify_gate_radius_fraction),
       min_frames_(cfg.verify_min_frames),
       max_missed_(cfg.verify_max_missed) {}
 
@@ -34,9 +35,12 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
     predicted[t] = line.point(tr.m, tr.offset);
     const double gate = gate_px_ + gate_motion_fraction_ * (predicted[t] - tr.last_px).norm();
     for (std::size_t k = 0; k < accepted.size(); ++k) {
+      const double size_allowance =
+          gate_radius_fraction_ * std::min(tr.radius_px, accepted[k].radius_px);
       const double e = (accepted[k].centre_px - predicted[t]).norm();
-      if (e > gate) continue;
-      if (std::abs(line.offset(accepted[k].centre_px) - tr.offset_first) > max_offset_drift_px_) {
+      if (e > gate + size_allowance) continue;
+      if (std::abs(line.offset(accepted[k].centre_px) - tr.offset_first) >
+          max_offset_drift_px_ + size_allowance) {
         continue;
       }
       pairs.emplace_back(e, t, k);

@@ -62,6 +62,7 @@ class FlareVerifier {
   double gate_px_;
   double gate_motion_fraction_;
   double max_offset_drift_px_;
+  double gate_radius_fraction_;
   int min_frames_;
   int max_missed_;
   std::vector<Track> tracks_;

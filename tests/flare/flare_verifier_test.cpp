@@ -58,6 +58,43 @@ TEST(FlareVerifier, KeepsTheLineDirectionContinuousAcrossTheWrapAt180Degrees) {
   EXPECT_EQ(v.track_count(), 1);
 }
 
+// A large faint ghost is measured from whichever part of it stands above the noise: its centre
+// jumps by a good part of its radius between frames. The gate grows with the radius, so such a
+// ghost is still declared, while an aircraft-sized candidate jumping as much is not.
+TEST(FlareVerifier, ALargeGhostWhoseCentreJumpsIsDeclaredASmallOneIsNot) {
+  FlareConfig cfg;
+  const Eigen::Vector2d c(823.5, 617.5);
+  const double jumps[][2] = {{0, 0}, {10, 4}, {-8, -3}, {8, 4}, {-10, 2}, {8, -3}};  // ~18 px apart
+  for (double radius : {30.0, 3.0}) {
+    FlareVerifier v(cfg, 1648);
+    std::size_t declared = 0;
+    for (int f = 0; f < 6; ++f) {
+      const LineFrame line = line_at(deg2rad(60.0 + 0.5 * f), c, 1000.0);
+      FlareCandidate k = cand_at(line.point(-0.3, 0.0) + jumps[f][0] * line.d +
+                                 jumps[f][1] * line.n());
+      k.radius_px = radius;
+      declared = v.update({k}, line).size();
+    }
+    if (radius > 10) {
+      EXPECT_EQ(declared, 1u) << "the large ghost was not declared";
+    } else {
+      EXPECT_EQ(declared, 0u) << "an aircraft-sized candidate jumping by ~18 px was declared";
+    }
+  }
+  // Without the allowance the large ghost is not declared either.
+  cfg.verify_gate_radius_fraction = 0.0;
+  FlareVerifier strict(cfg, 1648);
+  std::size_t declared = 0;
+  for (int f = 0; f < 6; ++f) {
+    const LineFrame line = line_at(deg2rad(60.0 + 0.5 * f), c, 1000.0);
+    FlareCandidate k =
+        cand_at(line.point(-0.3, 0.0) + jumps[f][0] * line.d + jumps[f][1] * line.n());
+    k.radius_px = 30.0;
+    declared = strict.update({k}, line).size();
+  }
+  EXPECT_EQ(declared, 0u);
+}
+
 TEST(FlareVerifier, DropsATrackMissingForTooLong) {
   FlareConfig cfg;
   FlareVerifier v(cfg, 3296);
