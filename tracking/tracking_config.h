@@ -44,7 +44,8 @@ struct AttitudeAidingConfig {
   // Added to each measured rotation's standard error in quadrature, per axis, as an image
   // displacement at the focal length: what its noise-only covariance (~0.03 px) misses: the
   // translation's parallax of clouds and terrain, lens distortion. On the G1000 sequence
-  // (1648 x 1236) the rotations' errors were 0.24 / 0.57 / 0.25 px rms about x / y / z [px].
+  // (1648 x 1236) a one-off comparison with the true attitude found 0.2-0.6 px rms per axis
+  // [px].
   double registration_floor_px = 0.5;
   // Chi^2 gate (3 dof; 16.27 = 99.9 %) on the source's attitude against the image-propagated
   // one, and on each camera's rotation against the cameras' mean; beyond it the estimate
