@@ -74,6 +74,14 @@ std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& 
   o << "aotrack_active_tracks " << s.active_tracks << '\n';
   header(o, "aotrack_valid_tracks", "gauge", "Confirmed tracks that no filter rejected.");
   o << "aotrack_valid_tracks " << s.valid_tracks << '\n';
+  if (s.attitude_aided) {
+    header(o, "aotrack_attitude_aided", "gauge",
+           "1 when the last frame's attitude was aided by the images' rotation.");
+    o << "aotrack_attitude_aided " << (*s.attitude_aided ? 1 : 0) << '\n';
+    header(o, "aotrack_attitude_sigma_degrees", "gauge",
+           "The last frame's attitude uncertainty, largest axis (1 sigma).");
+    o << "aotrack_attitude_sigma_degrees " << s.attitude_sigma_deg << '\n';
+  }
   if (s.camera) {
     header(o, "aotrack_camera_frames_total", "counter", "Live camera frames by outcome.");
     o << "aotrack_camera_frames_total{outcome=\"delivered\"} " << s.camera->frames << '\n'
@@ -108,6 +116,9 @@ nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s
   j["dtm_available"] = s.dtm_available;
   j["flare_method"] = s.flare_method;
   j["tracks"] = {{"active", s.active_tracks}, {"valid", s.valid_tracks}};
+  if (s.attitude_aided) {
+    j["attitude"] = {{"aided", *s.attitude_aided}, {"sigma_deg", s.attitude_sigma_deg}};
+  }
   if (s.camera) {
     j["camera"] = {{"frames", s.camera->frames},         {"lost", s.camera->lost},
                    {"errors", s.camera->errors},         {"reconnects", s.camera->reconnects},

@@ -27,6 +27,10 @@ struct ServiceStatus {
   bool meta_fresh = false;     // nav and attitude recent enough for the sun-based flare line
   bool dtm_available = false;  // sky mask and ground-clutter filter from a DTM
   std::string flare_method;    // last frame's flare method: sun | sun_in_frame | image
+  // The last tracked frame's attitude (tracking/attitude_aiding.h): aided by the images'
+  // rotation, and its largest axis sigma [deg]; nullopt before the first frame with attitude.
+  std::optional<bool> attitude_aided;
+  double attitude_sigma_deg = 0.0;
   std::vector<std::string> faults;  // current degradations, human-readable
   std::optional<CameraCounters> camera;  // live sources
   std::optional<MetaCounters> meta;      // live meta inputs

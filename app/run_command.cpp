@@ -242,6 +242,8 @@ int run(const RunArgs& a) {
   std::atomic<std::int64_t> active_tracks{0}, valid_tracks{0};
   std::atomic<bool> last_meta_valid{false};
   std::atomic<int> last_flare_method{-1};
+  std::atomic<int> last_attitude_aided{-1};  // -1: no frame with attitude yet
+  std::atomic<double> last_attitude_sigma_deg{0.0};
 
   // --- stages ---
   core::PipelineStages<eval::FrameSet> st;
@@ -288,6 +290,10 @@ int run(const RunArgs& a) {
     }
     active_tracks = active;
     valid_tracks = valid;
+    if (r->stats.attitude_valid) {
+      last_attitude_sigma_deg = r->stats.attitude_sigma_deg;
+      last_attitude_aided = r->stats.attitude_aided ? 1 : 0;
+    }
     if (truth) all_reports.insert(all_reports.end(), r->tracks.begin(), r->tracks.end());
   };
   st.sink = [&](const core::PipelineFrame<eval::FrameSet>& f) {
@@ -320,6 +326,10 @@ int run(const RunArgs& a) {
     s.dtm_available = chain.dtm() != nullptr;
     if (const int m = last_flare_method.load(); m >= 0) {
       s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));
+    }
+    if (const int a = last_attitude_aided.load(); a >= 0) {
+      s.attitude_aided = a == 1;
+      s.attitude_sigma_deg = last_attitude_sigma_deg.load();
     }
     if (camera) {
       const capture::SourceStats cs = camera->stats();

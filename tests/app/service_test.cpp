@@ -48,9 +48,24 @@ TEST(MetricsText, EveryLineIsValidExposition) {
   EXPECT_NE(text.find("aotrack_stage_deadline_misses_total{stage=\"flare\"} 1"),
             std::string::npos);
   EXPECT_NE(text.find("aotrack_active_tracks 3"), std::string::npos);
+  // The attitude lines appear once a frame with attitude was tracked.
+  EXPECT_EQ(text.find("aotrack_attitude_aided"), std::string::npos);
   const auto j = status_json(sample_report(), s);
+  EXPECT_FALSE(j.contains("attitude"));
   EXPECT_EQ(j["frames"]["completed"], 8);
   EXPECT_NEAR(j["stages"]["flare"]["latency"]["max_ms"].get<double>(), 2.0, 1e-9);
+}
+
+TEST(MetricsText, TheAttitudeAidingStateIsReported) {
+  ServiceStatus s;
+  s.attitude_aided = true;
+  s.attitude_sigma_deg = 0.037;
+  const std::string text = prometheus_text(sample_report(), s);
+  EXPECT_NE(text.find("aotrack_attitude_aided 1"), std::string::npos);
+  EXPECT_NE(text.find("aotrack_attitude_sigma_degrees 0.037"), std::string::npos);
+  const auto j = status_json(sample_report(), s);
+  EXPECT_EQ(j["attitude"]["aided"], true);
+  EXPECT_NEAR(j["attitude"]["sigma_deg"].get<double>(), 0.037, 1e-12);
 }
 
 TEST(StatusServer, ServesMetricsAndStatusOnLoopback) {
