@@ -4,18 +4,14 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "tracking/bearing.h"
+
 namespace aotrack::tracking {
 namespace {
 
 Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
   const Eigen::AngleAxisd aa(R);
   return aa.angle() * aa.axis();
-}
-
-Eigen::Matrix3d exp_so3(const Eigen::Vector3d& w) {
-  const double a = w.norm();
-  if (!(a > 0)) return Eigen::Matrix3d::Identity();
-  return Eigen::AngleAxisd(a, w / a).toRotationMatrix();
 }
 
 Eigen::Matrix3d symmetric(const Eigen::Matrix3d& m) { return 0.5 * (m + m.transpose()); }
@@ -52,6 +48,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
   struct BodyRotation {
     Eigen::Matrix3d D;
     Eigen::Matrix3d info;
+    Eigen::Vector3d about_first;  // log(D D0'), D0 the first camera's rotation
   };
   std::vector<BodyRotation> rotations;
   for (const CameraDetections& c : cameras) {
@@ -69,7 +66,8 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
       continue;
     }
     rotations.push_back(BodyRotation{R_CB.transpose() * ir.R_current_previous * R_CB,
-                                     ldlt.solve(Eigen::Matrix3d::Identity())});
+                                     ldlt.solve(Eigen::Matrix3d::Identity()),
+                                     Eigen::Vector3d::Zero()});
   }
   if (rotations.empty()) return restart(frame_index, R_BN_source, false);
 
@@ -77,19 +75,20 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
   const Eigen::Matrix3d D0 = rotations.front().D;
   Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
   Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-  for (const BodyRotation& r : rotations) {
+  for (BodyRotation& r : rotations) {
+    r.about_first = log_so3(r.D * D0.transpose());
     info += r.info;
-    weighted += r.info * log_so3(r.D * D0.transpose());
+    weighted += r.info * r.about_first;
   }
   const Eigen::Matrix3d Q = symmetric(info.inverse());
   const Eigen::Vector3d mean = Q * weighted;
   if (rotations.size() > 1) {
     for (const BodyRotation& r : rotations) {
-      const Eigen::Vector3d d = log_so3(r.D * D0.transpose()) - mean;
+      const Eigen::Vector3d d = r.about_first - mean;
       if (d.dot(r.info * d) > config_.gate_chi2) return restart(frame_index, R_BN_source, true);
     }
   }
-  const Eigen::Matrix3d D = exp_so3(mean) * D0;
+  const Eigen::Matrix3d D = rotation_from_vector(mean) * D0;
 
   // Predict, then update with the source.
   const Eigen::Matrix3d R_pred = orthonormal(D * R_);
@@ -101,7 +100,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
     return restart(frame_index, R_BN_source, true);
   }
   const Eigen::Matrix3d G = s_ldlt.solve(P_pred).transpose();  // P S^-1 (both symmetric)
-  R_ = orthonormal(exp_so3(G * y) * R_pred);
+  R_ = orthonormal(rotation_from_vector(G * y) * R_pred);
   P_ = symmetric((Eigen::Matrix3d::Identity() - G) * P_pred);
   last_index_ = frame_index;
 
