@@ -41,8 +41,8 @@ namespace aotrack::tracking {
 struct AidedAttitude {
   Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();  // of e, about the body axes [rad^2]
-  bool aided = false;      // propagated with the images' rotation and updated this frame
-  int cameras_used = 0;    // cameras whose rotation was used
+  bool aided = false;        // propagated with the images' rotation and updated this frame
+  int cameras_used = 0;      // cameras whose rotation was used
   bool gate_failed = false;  // restarted because a chi2 gate failed
 };
 

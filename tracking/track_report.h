@@ -54,9 +54,9 @@ struct TrackerFrameStats {
   int new_tracks = 0;
   int deleted_tracks = 0;
   bool attitude_valid = true;  // false: the frame's detections were not used
-  bool attitude_aided = false;  // the attitude was aided by the images' rotation
+  bool attitude_aided = false;        // the attitude was aided by the images' rotation
   bool attitude_gate_failed = false;  // the aiding restarted from the source on a failed gate
-  double attitude_sigma_deg = 0.0;  // the frame attitude's largest axis sigma [deg]
+  double attitude_sigma_deg = 0.0;    // the frame attitude's largest axis sigma [deg]
 };
 
 struct TrackerOutput {

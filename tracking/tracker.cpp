@@ -95,14 +95,12 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
   st.attitude_valid = frame.meta.attitude_valid;
   if (frame.meta.attitude_valid) {
-    const AidedAttitude att =
-        aiding_.update(frame.frame_index, frame.meta.q_BN.normalized().toRotationMatrix(),
-                       frame.cameras);
+    const AidedAttitude att = aiding_.update(
+        frame.frame_index, frame.meta.q_BN.normalized().toRotationMatrix(), frame.cameras);
     R_BN = att.R_BN;
     st.attitude_aided = att.aided;
     st.attitude_gate_failed = att.gate_failed;
-    st.attitude_sigma_deg =
-        core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
+    st.attitude_sigma_deg = core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
     meas = fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise, att.cov);
   } else {
     aiding_.reset();
@@ -310,8 +308,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   }
 
   for (const Track& t : tracks_) {
-    out.tracks.push_back(
-        report(t, frame, frame.meta.attitude_valid ? std::optional<Eigen::Matrix3d>(R_BN) : std::nullopt));
+    out.tracks.push_back(report(
+        t, frame, frame.meta.attitude_valid ? std::optional<Eigen::Matrix3d>(R_BN) : std::nullopt));
     if (t.status == TrackStatus::kDeleted) ++st.deleted_tracks;
   }
   std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });

@@ -89,9 +89,10 @@ TEST(DifferencingDetector, RefinesANoisyImuRotationFromTheImages) {
       max_corner_error(infinite_homography(scene.camera, *R), H_true, s.width, s.height);
   const double f = scene.camera.K()(0, 0);
   const Eigen::Vector3d sigma_px = r.rotation_cov.diagonal().cwiseSqrt() * f;
-  std::printf("rotation error %.3f px at the corners, noise-only sigma %.3f %.3f %.3f px at the "
-              "focal length\n",
-              rotation_err_px, sigma_px.x(), sigma_px.y(), sigma_px.z());
+  std::printf(
+      "rotation error %.3f px at the corners, noise-only sigma %.3f %.3f %.3f px at the "
+      "focal length\n",
+      rotation_err_px, sigma_px.x(), sigma_px.y(), sigma_px.z());
   EXPECT_LT(rotation_err_px, 0.3);
   EXPECT_TRUE(r.rotation_cov.allFinite());
   EXPECT_GT(r.rotation_cov.diagonal().minCoeff(), 0.0);

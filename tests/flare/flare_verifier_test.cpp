@@ -70,8 +70,8 @@ TEST(FlareVerifier, ALargeGhostWhoseCentreJumpsIsDeclaredASmallOneIsNot) {
     std::size_t declared = 0;
     for (int f = 0; f < 6; ++f) {
       const LineFrame line = line_at(deg2rad(60.0 + 0.5 * f), c, 1000.0);
-      FlareCandidate k = cand_at(line.point(-0.3, 0.0) + jumps[f][0] * line.d +
-                                 jumps[f][1] * line.n());
+      FlareCandidate k =
+          cand_at(line.point(-0.3, 0.0) + jumps[f][0] * line.d + jumps[f][1] * line.n());
       k.radius_px = radius;
       declared = v.update({k}, line).size();
     }

@@ -20,8 +20,9 @@ constexpr double kSourceSigmaDeg = 0.1;
 // A weaving, climbing turn: roll, pitch and yaw all change from frame to frame.
 Eigen::Matrix3d true_R_BN(int k) {
   const double t = 0.1 * k;
-  return core::R_BN_from_euler(core::EulerZYX::from_deg(
-      15.0 * std::sin(0.4 * t), 3.0 + 2.0 * std::sin(0.25 * t), 10.0 * t + 5.0 * std::sin(0.3 * t)));
+  return core::R_BN_from_euler(core::EulerZYX::from_deg(15.0 * std::sin(0.4 * t),
+                                                        3.0 + 2.0 * std::sin(0.25 * t),
+                                                        10.0 * t + 5.0 * std::sin(0.3 * t)));
 }
 
 double angle_deg(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
@@ -42,7 +43,8 @@ NoiseConfig source_noise() {
 
 // One camera (mounted 30 deg to the right) whose image rotation since frame k-1 is the true one
 // turned by `error` (camera axes).
-CameraDetections camera_with_rotation(int k, const Eigen::Matrix3d& error = Eigen::Matrix3d::Identity(),
+CameraDetections camera_with_rotation(int k,
+                                      const Eigen::Matrix3d& error = Eigen::Matrix3d::Identity(),
                                       double mount_yaw_deg = 30.0) {
   CameraDetections c;
   c.camera_id = "cam";
@@ -50,7 +52,8 @@ CameraDetections camera_with_rotation(int k, const Eigen::Matrix3d& error = Eige
   const Eigen::Matrix3d R_CB = c.camera.R_CB();
   ImageRotation ir;
   ir.previous_frame_index = k - 1;
-  ir.R_current_previous = error * R_CB * true_R_BN(k) * true_R_BN(k - 1).transpose() * R_CB.transpose();
+  ir.R_current_previous =
+      error * R_CB * true_R_BN(k) * true_R_BN(k - 1).transpose() * R_CB.transpose();
   const double s = 0.05 / c.camera.K()(0, 0);  // 0.05 px of noise-only standard error
   ir.cov = s * s * Eigen::Matrix3d::Identity();
   c.image_rotation = ir;

@@ -25,7 +25,8 @@ TEST(Fusion, MergesBothDetectorsOnOneObjectAndKeepsSeparateObjectsApart) {
   const FusionConfig fc;
   const NoiseConfig nc;
   FusionStats st;
-  const auto m = fuse_detections({c}, Eigen::Matrix3d::Identity(), fc, nc, attitude_covariance(nc), &st);
+  const auto m =
+      fuse_detections({c}, Eigen::Matrix3d::Identity(), fc, nc, attitude_covariance(nc), &st);
   ASSERT_EQ(m.size(), 2u);
   EXPECT_EQ(st.detections, 3);
   const Measurement& both = m[0].detection_count == 2 ? m[0] : m[1];
@@ -80,12 +81,14 @@ TEST(Fusion, MeasurementCovarianceIsPixelNoisePlusAttitude) {
   // Looking forward, pitch and yaw errors move the ray; roll does not.
   nc.pixel_sigma_px = 1e-9;
   nc.yaw_sigma_deg = 0.1;
-  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN, attitude_covariance(nc));
+  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN,
+                             attitude_covariance(nc));
   t = project_covariance(frame_around(fwd), c);
   EXPECT_NEAR(t.trace(), std::pow(core::deg2rad(0.1), 2), 1e-12);
   nc.yaw_sigma_deg = 0.0;
   nc.roll_sigma_deg = 0.1;
-  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN, attitude_covariance(nc));
+  c = bearing_covariance_ned(*pixel_ray_covariance(cam, centre, 1e-9), ray, cam, R_BN,
+                             attitude_covariance(nc));
   EXPECT_LT(project_covariance(frame_around(fwd), c).trace(), 1e-12);
 }
 

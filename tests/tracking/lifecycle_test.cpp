@@ -161,7 +161,8 @@ TEST(Lifecycle, TheImagesRotationTakesTheAttitudeJitterOutOfTheBearings) {
       const double j = ((k * 7) % 5 - 2) * 0.05;
       const core::FrameMeta source =
           meta_at(t, core::EulerZYX::from_deg(0.0, j, -j), ownship_at(0.0, 0.0));
-      TrackerInput in = frame_input(k, source, cam, {detection_at(cam, pixel_of(cam, truth, target))});
+      TrackerInput in =
+          frame_input(k, source, cam, {detection_at(cam, pixel_of(cam, truth, target))});
       if (k > 0) {
         ImageRotation ir;
         ir.previous_frame_index = k - 1;
@@ -174,7 +175,8 @@ TEST(Lifecycle, TheImagesRotationTakesTheAttitudeJitterOutOfTheBearings) {
       if (!out) return 0.0;
       aided_frames += out->stats.attitude_aided;
       if (k < 20 || out->tracks.empty()) continue;
-      const double e = std::acos(std::clamp(out->tracks.front().bearing_ned.dot(target), -1.0, 1.0));
+      const double e =
+          std::acos(std::clamp(out->tracks.front().bearing_ned.dot(target), -1.0, 1.0));
       err2 += e * e;
       ++n;
     }
