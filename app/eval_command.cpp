@@ -112,6 +112,8 @@ CommandAction add_eval_command(CLI::App& app) {
                  "Render size WxH for the simulation, e.g. 1648x1236 (default: the scenario's)");
   su->add_option("--only", s->only, "Run only scenarios whose file name contains this text");
   su->add_flag("--quiet", s->quiet, "No progress on stderr");
+  su->add_flag("--simulate-only", s->simulate_only,
+               "Only fill the cache with the simulated sequences (no pipeline runs, no table)");
 
   auto flare_action = add_eval_flare_subcommand(*cmd);
   auto detections_action = add_eval_detections_subcommand(*cmd);
@@ -126,6 +128,18 @@ CommandAction add_eval_command(CLI::App& app) {
       if (!r) {
         std::cerr << "aotrack eval suite: " << r.error().message << '\n';
         return kExitFailure;
+      }
+      if (s->simulate_only) {
+        int failed = 0;
+        for (const auto& row : r->rows) {
+          if (!row.error.empty()) {
+            std::cerr << "aotrack eval suite: " << row.scenario << ": " << row.error << '\n';
+            ++failed;
+          } else {
+            std::cout << row.scenario << (row.cached ? ": cached\n" : ": simulated\n");
+          }
+        }
+        return failed == 0 ? kExitOk : kExitFailure;
       }
       std::cout << r->markdown;
       return kExitOk;

@@ -392,6 +392,10 @@ core::Result<SuiteResult> run_suite(const SuiteOptions& opt) {
       continue;
     }
     row.cached = *cached;
+    if (opt.simulate_only) {
+      result.rows.push_back(row);
+      continue;
+    }
     auto truth = SequenceTruth::load(seq);
     if (!truth) {
       row.error = truth.error().message;
@@ -407,6 +411,7 @@ core::Result<SuiteResult> run_suite(const SuiteOptions& opt) {
     write_file(opt.out_dir / "table.md", render_markdown(result.rows, opt));
     write_file(opt.out_dir / "table.csv", render_csv(result.rows));
   }
+  if (opt.simulate_only) return result;
   result.markdown = render_markdown(result.rows, opt);
   if (!write_file(opt.out_dir / "table.md", result.markdown) ||
       !write_file(opt.out_dir / "table.csv", render_csv(result.rows))) {

@@ -31,6 +31,7 @@ struct SuiteOptions {
   std::string size;                 // "WxH" render size for the simulator; empty: the scenario's
   std::string only;                 // run only scenario files whose name contains this
   bool quiet = false;               // no progress on stderr
+  bool simulate_only = false;       // fill the cache and stop: no pipeline runs, no table
   PipelineOptions pipeline;         // lens_flare_filter is set per run
   EvalOptions evaluation;
 };

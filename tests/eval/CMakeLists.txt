@@ -2,3 +2,4 @@ aotrack_add_test(eval_track_evaluation_test SOURCES track_evaluation_test.cpp LI
 aotrack_add_test(eval_cli_test SOURCES eval_cli_test.cpp LIBS aotrack_eval)
 add_dependencies(eval_cli_test aotrack)
 aotrack_add_test(eval_flare_evaluation_test SOURCES flare_evaluation_test.cpp LIBS aotrack_eval aotrack_sim)
+aotrack_add_test(eval_suite_test SOURCES suite_test.cpp LIBS aotrack_eval aotrack_sim)
