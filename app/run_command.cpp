@@ -327,8 +327,8 @@ int run(const RunArgs& a) {
     if (const int m = last_flare_method.load(); m >= 0) {
       s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));
     }
-    if (const int a = last_attitude_aided.load(); a >= 0) {
-      s.attitude_aided = a == 1;
+    if (const int aided = last_attitude_aided.load(); aided >= 0) {
+      s.attitude_aided = aided == 1;
       s.attitude_sigma_deg = last_attitude_sigma_deg.load();
     }
     if (camera) {

@@ -10,6 +10,7 @@ CandidateParams CandidateParams::from_config(const FlareConfig& cfg, int image_w
   p.block = cfg.scaled_odd(cfg.threshold_block_px, image_width);
   p.offset = cfg.threshold_offset;
   p.opening = cfg.opening_px <= 1 ? 1 : cfg.scaled_odd(cfg.opening_px, image_width);
+  p.smooth = cfg.threshold_smooth_px <= 1 ? 1 : cfg.scaled_odd(cfg.threshold_smooth_px, image_width);
   p.min_area = std::max(2.0, cfg.scaled_area(cfg.min_area_px, image_width));
   p.max_area = cfg.scaled_area(cfg.max_area_px, image_width);
   p.sun_disk_min_area = cfg.scaled_area(cfg.sun_disk_min_area_px, image_width);
@@ -58,6 +59,16 @@ void CandidateExtractor::threshold(const cv::Mat& grey, const CandidateParams& p
   cv::Mat& mean = mean_.view(grey.rows, grey.cols, CV_8UC1);
   cv::boxFilter(grey, mean, CV_8U, cv::Size(p.block, p.block), cv::Point(-1, -1), true,
                 cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
+  // The test is on the image averaged over a small box (a matched filter for a disc): a faint
+  // ghost a few grey levels above its surroundings then clears the offset as one blob instead
+  // of as noise-riddled pieces the opening removes.
+  const cv::Mat* tested = &grey;
+  if (p.smooth > 1) {
+    cv::Mat& sm = smooth_.view(grey.rows, grey.cols, CV_8UC1);
+    cv::boxFilter(grey, sm, CV_8U, cv::Size(p.smooth, p.smooth), cv::Point(-1, -1), true,
+                  cv::BORDER_REPLICATE | cv::BORDER_ISOLATED);
+    tested = &sm;
+  }
   cv::Mat& bin = bin_.view(grey.rows, grey.cols, CV_8UC1);
   const int off = std::clamp(static_cast<int>(std::floor(p.offset)), 0, 255);
   const auto sat = static_cast<std::uint8_t>(std::clamp(p.saturation, 0, 255));
@@ -66,7 +77,8 @@ void CandidateExtractor::threshold(const cv::Mat& grey, const CandidateParams& p
   const auto thr = static_cast<std::uint8_t>(std::min(255, off));
   for (int r = 0; r < rows; ++r) {
     // Locals and restrict so that the loop vectorises (the writes cannot alias the inputs).
-    const std::uint8_t* __restrict g = grey.ptr<std::uint8_t>(r);
+    const std::uint8_t* __restrict g = tested->ptr<std::uint8_t>(r);
+    const std::uint8_t* __restrict raw = grey.ptr<std::uint8_t>(r);
     const std::uint8_t* __restrict mu = mean.ptr<std::uint8_t>(r);
     const std::uint8_t* __restrict valid =
         strip != nullptr ? strip->valid().ptr<std::uint8_t>(r) : nullptr;
@@ -74,7 +86,7 @@ void CandidateExtractor::threshold(const cv::Mat& grey, const CandidateParams& p
     for (int c = 0; c < cols; ++c) {
       // g - mu > off without overflow: g > mu and (g - mu) > off in 8 bits.
       const std::uint8_t diff = g[c] > mu[c] ? static_cast<std::uint8_t>(g[c] - mu[c]) : 0;
-      b[c] = (diff > thr || g[c] >= sat) ? 255 : 0;
+      b[c] = (diff > thr || raw[c] >= sat) ? 255 : 0;
     }
     if (valid != nullptr) {
       for (int c = 0; c < cols; ++c) b[c] &= valid[c];
@@ -208,6 +220,7 @@ void CandidateExtractor::extract_image(const cv::Mat& grey, double scale, const 
   q.block = std::max(3, static_cast<int>(std::lround(p.block / scale)) | 1);
   q.opening =
       p.opening <= 1 ? 1 : std::max(3, static_cast<int>(std::lround(p.opening / scale)) | 1);
+  q.smooth = 1;  // a reduced image is already an average over scale x scale pixels
   threshold(grey, q, nullptr);
   open(q.opening);
   RegionMap map;

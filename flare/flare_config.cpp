@@ -77,6 +77,8 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "verify_max_offset_drift_px", verify_max_offset_drift_px, 0.0, 1000.0);
   check_range(e, "verify_gate_radius_fraction", verify_gate_radius_fraction, 0.0, 2.0);
   check_range(e, "verify_max_missed", verify_max_missed, 0, 100);
+  check_range(e, "verify_hold_frames", verify_hold_frames, 0, 100);
+  check_range(e, "threshold_smooth_px", threshold_smooth_px, 1, 99);
   check_range(e, "mask_margin_px", mask_margin_px, 0.0, 1000.0);
   return e;
 }

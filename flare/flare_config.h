@@ -20,6 +20,11 @@ struct FlareConfig {
   int threshold_block_px = 41;       // adaptive-threshold mean window at reference width [px]
   double threshold_offset = 6.0;     // a pixel is bright when > local mean + offset [grey levels]
   int opening_px = 3;                // square structuring element of the opening [px], odd
+  // The threshold tests the image averaged over this box [px at the reference width; odd, at
+  // least 3 when scaled; 1: the raw image]: a matched filter for a disc, so that a faint ghost
+  // (Table I's M: 5.8 px across at 1648 px, ~8 grey levels) clears the offset as one blob instead
+  // of noise-riddled pieces that the opening removes.
+  int threshold_smooth_px = 5;
   double min_area_px = 12.0;         // smallest candidate area at reference width [px^2]
   double max_area_px = 12000.0;      // larger components are blooming [px^2]
   double max_elongation = 5.5;       // sqrt of the second-moment eigenvalue ratio; above: streak
@@ -100,6 +105,12 @@ struct FlareConfig {
   // ~20 px), while an aircraft-sized candidate (a few px) keeps the tight gate. 0..2
   double verify_gate_radius_fraction = 0.75;
   int verify_max_missed = 2;                 // frames a track may be missing before it is dropped
+  // A declared flare seen in h frames may be missing for up to
+  // min(verify_max_missed + h / 2, verify_hold_frames) frames, declared meanwhile where its line
+  // puts it: a long-verified faint ghost drops below the threshold for a second at a time
+  // (Table I's M: a 5.8 px ghost seen in 20 frames, then not for 12, then again), and a ghost
+  // does not vanish while the sun stays where it is. 0..100; below verify_max_missed it is that.
+  int verify_hold_frames = 10;
   bool declare_unverified = false;           // single-frame use: declare line-consistent candidates
 
   // --- mask -------------------------------------------------------------------------------------

@@ -226,6 +226,7 @@ void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vec
   params.block = cfg_.coarse_block_px;
   params.offset = cfg_.coarse_threshold_offset;
   params.opening = 3;
+  params.smooth = 1;  // a level pixel is already an average of f x f image pixels
   params.min_area = cfg_.scaled_area(cfg_.coarse_min_area_px, image.cols) / (coarsest * coarsest);
   params.max_area = cfg_.scaled_area(cfg_.coarse_max_area_px, image.cols) / (coarsest * coarsest);
   // Two scales: the coarsest for the largest ghosts, half of it (when > 1) for the mid-sized

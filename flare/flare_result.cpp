@@ -1,5 +1,6 @@
 #include "flare/flare_result.h"
 
+#include <algorithm>
 #include <opencv2/imgproc.hpp>
 
 namespace aotrack::flare {
@@ -39,6 +40,14 @@ std::string_view reject_name(RejectReason r) {
 bool FlareMask::contains(const Eigen::Vector2d& uv) const {
   for (const auto& d : discs) {
     if ((uv - d.centre_px).squaredNorm() <= d.radius_px * d.radius_px) return true;
+  }
+  return false;
+}
+
+bool FlareMask::touches(const Eigen::Vector2d& uv, double radius_px) const {
+  for (const auto& d : discs) {
+    const double r = d.radius_px + std::max(radius_px, 0.0);
+    if ((uv - d.centre_px).squaredNorm() <= r * r) return true;
   }
   return false;
 }

@@ -60,6 +60,10 @@ struct Flare {
   int track_id = -1;                // id in the verifier; -1 when declared from one frame
   int frames_seen = 1;              // frames it was associated in, including this one
   double line_motion_px = 0.0;      // how far the moving line carried it while tracked [px]
+  // Not found in this frame (a faint ghost drops below the threshold now and then): declared at
+  // the position its line predicts, for up to FlareConfig::verify_max_missed frames (longer for
+  // one seen in many frames: verify_hold_frames).
+  int missed_frames = 0;
 };
 
 // The flare mask as discs (each flare's disc grown by the margin). Cheap to test a detection
@@ -74,6 +78,8 @@ struct FlareMask {
   std::vector<Disc> discs;
 
   bool contains(const Eigen::Vector2d& uv) const;
+  // A blob of this radius centred at uv reaches into a disc.
+  bool touches(const Eigen::Vector2d& uv, double radius_px) const;
   // out becomes CV_8UC1 width x height: 255 inside a disc, 0 elsewhere.
   void render(cv::Mat& out) const;
 };

@@ -11,7 +11,13 @@ FlareVerifier::FlareVerifier(const FlareConfig& cfg, int image_width)
       max_offset_drift_px_(cfg.scaled(cfg.verify_max_offset_drift_px, image_width)),
       gate_radius_fraction_(cfg.verify_gate_radius_fraction),
       min_frames_(cfg.verify_min_frames),
-      max_missed_(cfg.verify_max_missed) {}
+      max_missed_(cfg.verify_max_missed),
+      hold_frames_(cfg.verify_hold_frames) {}
+
+int FlareVerifier::allowed_missed(const Track& tr) const {
+  if (tr.hits < min_frames_) return max_missed_;
+  return std::max(max_missed_, std::min(max_missed_ + tr.hits / 2, hold_frames_));
+}
 
 void FlareVerifier::reset() {
   tracks_.clear();
@@ -57,7 +63,20 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
 
   std::vector<Flare> declared;
   for (std::size_t t = 0; t < tracks_.size(); ++t) {
-    if (!track_used[t]) ++tracks_[t].missed;
+    Track& tr = tracks_[t];
+    if (track_used[t]) continue;
+    ++tr.missed;
+    if (tr.hits < min_frames_ || tr.missed > allowed_missed(tr)) continue;
+    Flare f;
+    f.centre_px = predicted[t];
+    f.radius_px = tr.mean_radius_px;
+    f.m = tr.m;
+    f.track_id = tr.id;
+    f.frames_seen = tr.hits;
+    f.line_motion_px = tr.line_motion_px;
+    f.confidence = std::min(1.0, static_cast<double>(tr.hits) / (2.0 * min_frames_));
+    f.missed_frames = tr.missed;
+    declared.push_back(f);
   }
   for (std::size_t k = 0; k < accepted.size(); ++k) {
     const FlareCandidate& cand = accepted[k];
@@ -71,6 +90,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
       tr.offset_first = o;
       tr.last_px = cand.centre_px;
       tr.radius_px = cand.radius_px;
+      tr.mean_radius_px = cand.radius_px;
       tr.hits = 1;
       tracks_.push_back(tr);
       if (min_frames_ <= 1) {
@@ -92,11 +112,13 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
     tr.last_px = cand.centre_px;
     tr.radius_px = cand.radius_px;
     tr.hits += 1;
+    tr.mean_radius_px +=
+        (cand.radius_px - tr.mean_radius_px) / static_cast<double>(std::min(tr.hits, 8));
     tr.missed = 0;
     if (tr.hits >= min_frames_) {
       Flare f;
       f.centre_px = cand.centre_px;
-      f.radius_px = cand.radius_px;
+      f.radius_px = std::max(cand.radius_px, tr.mean_radius_px);
       f.m = m;
       f.track_id = tr.id;
       f.frames_seen = tr.hits;
@@ -106,7 +128,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
     }
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),
-                               [this](const Track& tr) { return tr.missed > max_missed_; }),
+                               [this](const Track& tr) { return tr.missed > allowed_missed(tr); }),
                 tracks_.end());
   return declared;
 }

@@ -11,6 +11,13 @@
 // This is the per-sequence (per camera) state: one verifier per camera per sequence, fed the
 // frames in order. Not thread-safe. When the line does not move, consistency with it proves
 // little; each flare reports line_motion_px, how far the line carried it while it was tracked.
+//
+// A declared flare's radius is the larger of this frame's and the track's running mean: a faint
+// ghost is measured from whatever part of it clears the threshold, often a fraction of its disc,
+// and the rest of it, just outside the mask, would be detected. A declared flare missing from a
+// frame stays declared where its line puts it (verify_max_missed frames, longer for one seen in
+// many: verify_hold_frames), so the mask does not flicker off a faint ghost and let the
+// detectors see it.
 
 #include <Eigen/Core>
 #include <vector>
@@ -54,7 +61,8 @@ class FlareVerifier {
     double offset = 0.0;
     double offset_first = 0.0;
     Eigen::Vector2d last_px{0, 0};
-    double radius_px = 0.0;
+    double radius_px = 0.0;       // this frame's measured radius
+    double mean_radius_px = 0.0;  // running mean over the track's last ~8 hits
     int hits = 0;
     int missed = 0;
     double line_motion_px = 0.0;
@@ -65,6 +73,8 @@ class FlareVerifier {
   double gate_radius_fraction_;
   int min_frames_;
   int max_missed_;
+  int hold_frames_;
+  int allowed_missed(const Track& tr) const;
   std::vector<Track> tracks_;
   int next_id_ = 1;
   int frames_ = 0;

@@ -14,6 +14,11 @@ bool Measurement::in_flare_mask() const {
                      [](const MeasurementView& v) { return v.in_flare_mask; });
 }
 
+bool Measurement::centre_in_flare_mask() const {
+  return std::any_of(views.begin(), views.end(),
+                     [](const MeasurementView& v) { return v.centre_in_flare_mask; });
+}
+
 namespace {
 
 // Union-find over indices.
@@ -138,7 +143,8 @@ std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& ca
       v.camera = o.camera;
       v.pixel = o.pixel;
       const auto& flare = cameras[static_cast<std::size_t>(o.camera)].flare;
-      v.in_flare_mask = flare && flare->mask.contains(o.pixel);
+      v.in_flare_mask = flare && flare->mask.touches(o.pixel, 0.5 * o.m.size_px);
+      v.centre_in_flare_mask = flare && flare->mask.contains(o.pixel);
       return v;
     };
     m.views.push_back(view_of(objects[best]));

@@ -11,7 +11,8 @@
 // 3. Objects of different cameras whose NED rays are closer than cross_camera_radius_mrad are
 //    one object seen in the overlap of two fields of view: the strongest view becomes the
 //    primary (its ray and covariance are kept), the others are kept as extra views.
-// Each view is tested against its camera's flare mask (when the frame has a flare result).
+// Each view is tested against its camera's flare mask (when the frame has a flare result): it is
+// masked when its box (half its size about its centroid) reaches into a disc.
 // Pure function of its inputs; thread-safe.
 
 #include <Eigen/Core>

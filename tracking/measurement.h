@@ -19,7 +19,13 @@ constexpr std::uint8_t detector_bit(core::DetectorId d) {
 struct MeasurementView {
   int camera = 0;               // index into TrackerInput::cameras
   Eigen::Vector2d pixel{0, 0};  // fused centroid [px]
-  bool in_flare_mask = false;   // inside that camera's flare mask
+  // The view's box (half its size about its centroid) reaches into a disc of its camera's flare
+  // mask: the detectors do not look under the mask, so the part of a ghost larger than its disc
+  // that lies outside is detected there. Such a view updates no track and starts none.
+  bool in_flare_mask = false;
+  // Its centroid lies inside a disc: the evidence the flare-mask rejection counts (a real
+  // aircraft passing a disc only grazes it for a frame or two longer than it covers it).
+  bool centre_in_flare_mask = false;
 };
 
 struct Measurement {
@@ -36,8 +42,10 @@ struct Measurement {
   int detection_count = 0;     // detections merged
 
   const MeasurementView& primary() const { return views.front(); }
-  // True when any view lies inside its camera's flare mask.
+  // True when any view is in its camera's flare mask (MeasurementView::in_flare_mask).
   bool in_flare_mask() const;
+  // True when any view's centroid lies inside a disc of its camera's mask.
+  bool centre_in_flare_mask() const;
 };
 
 }  // namespace aotrack::tracking

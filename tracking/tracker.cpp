@@ -108,8 +108,10 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   st.measurements = static_cast<int>(meas.size());
   const bool lff = config_.flare_filter.enabled;
   std::vector<char> masked(meas.size(), 0);
+  std::vector<char> masked_centre(meas.size(), 0);
   for (std::size_t j = 0; j < meas.size(); ++j) {
     masked[j] = lff && meas[j].in_flare_mask();
+    masked_centre[j] = lff && meas[j].centre_in_flare_mask();
     st.masked_measurements += masked[j];
   }
 
@@ -154,7 +156,7 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
 
   const core::Geodetic ownship = frame.meta.position;
   const Eigen::Vector3d ownship_ecef = core::ecef_from_geodetic(ownship);
-  auto make_record = [&](const Measurement& m, bool is_masked) {
+  auto make_record = [&](const Measurement& m, bool is_masked, bool is_masked_centre) {
     HitRecord r;
     r.frame_index = frame.frame_index;
     r.utc_ns = frame.utc_ns;
@@ -165,6 +167,7 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     r.ray_ned = m.ray_ned;
     r.R_CN = cam.camera.R_CB() * R_BN;
     r.masked = is_masked;
+    r.masked_centre = is_masked_centre;
     r.nav_valid = frame.meta.nav_valid;
     r.ownship = ownship;
     r.ownship_ecef = ownship_ecef;
@@ -202,7 +205,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     const Measurement& m = meas[static_cast<std::size_t>(j)];
     ++st.associated;
     t.associated_this_frame = true;
-    HitRecord rec = make_record(m, masked[static_cast<std::size_t>(j)] != 0);
+    HitRecord rec = make_record(m, masked[static_cast<std::size_t>(j)] != 0,
+                                masked_centre[static_cast<std::size_t>(j)] != 0);
     if (rec.masked) {
       ++t.masked;
       ++t.consecutive_misses;
@@ -241,7 +245,7 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     t.hit_bits = 1u;
     t.hit_this_frame = true;
     t.associated_this_frame = true;
-    HitRecord rec = make_record(m, false);
+    HitRecord rec = make_record(m, false, false);
     take_attributes(t, m, rec.camera_slot);
     remember(t, std::move(rec));
     tracks_.push_back(std::move(t));
@@ -360,7 +364,7 @@ void Tracker::run_filters(Track& t, std::int64_t frame_index) {
     int n_masked = 0, n_recent = 0;
     for (auto it = t.history.rbegin(); it != t.history.rend() && n_recent < ff.mask_window;
          ++it, ++n_recent) {
-      n_masked += it->masked;
+      n_masked += it->masked_centre;
     }
     const double fraction = static_cast<double>(n_masked) / static_cast<double>(n_recent);
     if (n_masked >= ff.mask_min_hits && fraction >= ff.mask_min_fraction) {

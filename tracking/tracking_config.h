@@ -116,9 +116,10 @@ struct GroundFilterConfig {
 struct FlareFilterConfig {
   // The lens flare filter (LFF) as a whole: the flare mask and the flare-line motion test.
   bool enabled = true;
-  // Measurements inside the flare mask update no track and start none. A track whose gated
-  // measurements were in the mask at least `mask_min_hits` times and for at least
-  // `mask_min_fraction` of its last `mask_window` measurements is rejected ("flare_mask").
+  // Measurements in the flare mask (their box reaching into a disc) update no track and start
+  // none. A track whose gated measurements had their centroid inside a disc at least
+  // `mask_min_hits` times and for at least `mask_min_fraction` of its last `mask_window`
+  // measurements is rejected ("flare_mask").
   int mask_min_hits = 3;
   double mask_min_fraction = 0.5;
   int mask_window = 10;

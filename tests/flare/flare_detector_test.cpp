@@ -338,6 +338,41 @@ TEST(FlareDetector, ReportsNotConvergedWithoutCandidates) {
   EXPECT_NEAR(rad2deg(core::line_angle_diff(r->alpha_rad, r->alpha_initial_rad)), 0.0, 1e-9);
 }
 
+// Table I's M: a faint ghost 5.8 px in radius at 1648 px, ~10 grey levels above noise of
+// sigma 3. Thresholded raw, the noise riddles it and the opening removes most of what is left;
+// averaged over the small box first (threshold_smooth_px) it is one blob.
+TEST(FlareDetector, AFaintSmallGhostIsFoundOnTheSmoothedImage) {
+  auto found_in = [](int smooth_px) {
+    int found = 0;
+    for (unsigned seed = 1; seed <= 20; ++seed) {
+      test::SyntheticScene s;
+      s.width = 1648;
+      s.height = 1236;
+      s.sun_distance_px = 1100;
+      s.noise_sigma = 3.0;
+      s.seed = seed;
+      s.ghosts = {{0.31, 5.8, 10.0}, {-0.45, 10, 30}, {0.6, 8, 40}};
+      FlareConfig cfg;
+      cfg.threshold_smooth_px = smooth_px;
+      cfg.declare_unverified = true;
+      auto det = FlareDetector::create(cfg);
+      EXPECT_TRUE(det.ok());
+      auto r = det->detect(test::render_scene(s), s.camera(), test::sun_with_error(s, 0.0),
+                           nullptr);
+      EXPECT_TRUE(r.ok());
+      for (const auto& f : r->flares) {
+        if ((f.centre_px - s.ghost_px(s.ghosts[0])).norm() < 4.0) {
+          ++found;
+          break;
+        }
+      }
+    }
+    return found;
+  };
+  EXPECT_GE(found_in(FlareConfig{}.threshold_smooth_px), 18);  // 20 of 20 when written
+  EXPECT_LE(found_in(1), 12);                                  // 9 of 20
+}
+
 TEST(FlareDetector, RejectsBloomingAndTheSunDisk) {
   test::SyntheticScene s;
   s.alpha_rad = deg2rad(50.0);

@@ -105,6 +105,68 @@ TEST(FlareVerifier, DropsATrackMissingForTooLong) {
   EXPECT_EQ(v.track_count(), 0);
 }
 
+TEST(FlareVerifier, ADeclaredFlareMissingForAFrameStaysDeclaredWhereItsLinePutsIt) {
+  FlareConfig cfg;
+  FlareVerifier v(cfg, 3296);
+  const Eigen::Vector2d c(1647.5, 1235.5);
+  int f = 0;
+  auto line_of = [&](int k) { return line_at(deg2rad(30.0 + 1.0 * k), c, 2000.0); };
+  for (; f < cfg.verify_min_frames; ++f) v.update({cand_at(line_of(f).point(-0.4, 2.0))}, line_of(f));
+  // Not found for verify_max_missed frames: declared at the predicted position, flagged.
+  for (int miss = 1; miss <= cfg.verify_max_missed; ++miss, ++f) {
+    const auto flares = v.update({}, line_of(f));
+    ASSERT_EQ(flares.size(), 1u) << "frame " << f;
+    EXPECT_EQ(flares[0].missed_frames, miss);
+    EXPECT_LT((flares[0].centre_px - line_of(f).point(-0.4, 2.0)).norm(), 1e-6);
+    EXPECT_DOUBLE_EQ(flares[0].radius_px, 8.0);
+  }
+  // Found again: an ordinary declaration.
+  auto back = v.update({cand_at(line_of(f).point(-0.4, 2.0))}, line_of(f));
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].missed_frames, 0);
+  // A candidate never verified is not declared while missing.
+  FlareVerifier fresh(cfg, 3296);
+  fresh.update({cand_at(line_of(0).point(0.3, 0.0))}, line_of(0));
+  EXPECT_TRUE(fresh.update({}, line_of(1)).empty());
+}
+
+TEST(FlareVerifier, AFlareSeenInManyFramesIsHeldLongerWhenItDropsOut) {
+  FlareConfig cfg;
+  const Eigen::Vector2d c(1647.5, 1235.5);
+  const LineFrame line = line_at(deg2rad(40.0), c, 2000.0);
+  // Seen in h frames, then missing: declared for min(max_missed + h / 2, hold) frames.
+  for (int seen : {3, 8, 20}) {
+    FlareVerifier v(cfg, 3296);
+    for (int f = 0; f < seen; ++f) v.update({cand_at(line.point(0.3, 0.0))}, line);
+    int held = 0;
+    while (!v.update({}, line).empty()) ++held;
+    const int expected =
+        std::min(cfg.verify_max_missed + seen / 2, cfg.verify_hold_frames);
+    EXPECT_EQ(held, expected) << "seen " << seen;
+    EXPECT_EQ(v.track_count(), 0) << "seen " << seen;
+  }
+}
+
+TEST(FlareVerifier, AFaintGhostMeasuredSmallerInOneFrameKeepsItsMeanRadius) {
+  FlareConfig cfg;
+  FlareVerifier v(cfg, 3296);
+  const Eigen::Vector2d c(1647.5, 1235.5);
+  const LineFrame line = line_at(deg2rad(40.0), c, 2000.0);
+  std::vector<Flare> flares;
+  for (int f = 0; f < 4; ++f) flares = v.update({cand_at(line.point(0.3, 0.0))}, line);
+  FlareCandidate small = cand_at(line.point(0.3, 0.0));
+  small.radius_px = 2.0;
+  flares = v.update({small}, line);
+  ASSERT_EQ(flares.size(), 1u);
+  // Mean of 8, 8, 8, 8, 2 = 6.8: the declared disc is that, not this frame's 2 px.
+  EXPECT_NEAR(flares[0].radius_px, 6.8, 1e-9);
+  FlareCandidate large = cand_at(line.point(0.3, 0.0));
+  large.radius_px = 12.0;
+  flares = v.update({large}, line);
+  ASSERT_EQ(flares.size(), 1u);
+  EXPECT_DOUBLE_EQ(flares[0].radius_px, 12.0);  // a larger measurement is taken as it is
+}
+
 // A short synthetic sequence: the aircraft rolls 0.8 deg per frame, so the line and its ghosts
 // turn about the principal point. Intruder A crosses the window across the line; intruder B
 // holds its image position (a constant-bearing encounter) close to the line.

@@ -318,6 +318,32 @@ TEST(FlareFilter, MeasurementsInTheFlareMaskRejectTheTrackAndStartNone) {
   }
 }
 
+// A faint ghost larger than its declared disc, in level flight: the detectors do not look under
+// the mask, so they see the part of the ghost outside it, a blob centred just beyond the disc.
+// Its box reaches into the disc, so it is masked and starts no track; without the filter the
+// same blob is a valid track all along.
+TEST(FlareFilter, TheRimOfAGhostLargerThanItsDiscMakesNoTrack) {
+  const FlareScene s;
+  for (bool lff : {true, false}) {
+    TrackingConfig cfg;
+    cfg.flare_filter.enabled = lff;
+    Tracker tracker(cfg, nullptr);
+    std::set<std::int64_t> valid;
+    for (int k = 0; k < kFrames; ++k) {
+      const core::FrameMeta m = meta_at(kT0 + k * kFrameNs, level(0.1 * k), ownship_at(0.1 * k));
+      const Eigen::Vector2d ghost = s.ghost(m, 0.31);
+      core::Detection rim = detection_at(s.cam, ghost + Eigen::Vector2d(8.0, 1.0));
+      rim.size_px = 9.0;  // 4.5 px about its centre: reaches 3.5 px into the 7 px disc
+      auto r = tracker.process(frame_input(k, m, s.cam, {rim}, s.result(m, {{ghost, 7.0}})));
+      ASSERT_TRUE(r.ok());
+      for (const TrackReport& tr : r->tracks) {
+        if (tr.valid) valid.insert(tr.id);
+      }
+    }
+    EXPECT_EQ(valid.size(), lff ? 0u : 1u) << (lff ? "filter on" : "filter off");
+  }
+}
+
 TEST(FlareFilter, AnIntruderPassingThroughAFlareDiscSurvives) {
   const FlareScene s;
   const core::FrameMeta m0 = meta_at(kT0, level(0), ownship_at(0));

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "flare/flare_result.h"
 #include "scene.h"
 #include "tracking/bearing.h"
 #include "tracking/measurement_noise.h"
@@ -60,6 +61,49 @@ TEST(Fusion, MergesOneObjectSeenByTwoOverlappingCameras) {
   ASSERT_EQ(m[0].views.size(), 2u);
   EXPECT_EQ(m[0].primary().camera, 0);  // the stronger view
   EXPECT_LT(angle_between(m[0].ray_ned, d_ned), 1e-6);
+}
+
+TEST(Fusion, ADetectionWhoseBoxReachesAFlareDiscIsMaskedOnlyItsCentreCountsAsInside) {
+  const core::CameraModel cam = make_camera();
+  CameraDetections c;
+  c.camera_id = "cam0";
+  c.camera = cam;
+  auto flare = std::make_shared<flare::FlareResult>();
+  flare->mask.width = cam.intrinsics().width;
+  flare->mask.height = cam.intrinsics().height;
+  flare->mask.discs = {{Eigen::Vector2d(400.0, 300.0), 7.0}};
+  c.flare = flare;
+  auto sized = [&](Eigen::Vector2d px, double size) {
+    core::Detection d = detection_at(cam, px);
+    d.size_px = size;
+    return d;
+  };
+  c.detections = {
+      sized({404.0, 300.0}, 3.0),  // centre inside the disc
+      sized({409.0, 360.0}, 3.0),  // far away
+      sized({409.0, 300.0}, 6.0),  // centre 9 px out, box (3 px half size) reaches the disc
+      sized({409.0, 240.0}, 3.0),  // far away
+  };
+  FusionConfig fc;
+  fc.cluster_radius_px = 2.0;
+  const NoiseConfig nc;
+  const auto m = fuse_detections({c}, Eigen::Matrix3d::Identity(), fc, nc, attitude_covariance(nc));
+  ASSERT_EQ(m.size(), 4u);
+  int masked = 0, centre_inside = 0;
+  for (const Measurement& x : m) {
+    const Eigen::Vector2d p = x.primary().pixel;
+    masked += x.in_flare_mask();
+    centre_inside += x.centre_in_flare_mask();
+    if ((p - Eigen::Vector2d(404, 300)).norm() < 1) {
+      EXPECT_TRUE(x.in_flare_mask() && x.centre_in_flare_mask());
+    }
+    if ((p - Eigen::Vector2d(409, 300)).norm() < 1) {
+      EXPECT_TRUE(x.in_flare_mask());
+      EXPECT_FALSE(x.centre_in_flare_mask());
+    }
+  }
+  EXPECT_EQ(masked, 2);
+  EXPECT_EQ(centre_inside, 1);
 }
 
 TEST(Fusion, MeasurementCovarianceIsPixelNoisePlusAttitude) {
