@@ -30,7 +30,8 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
                       {"m", f.m},
                       {"confidence", f.confidence},
                       {"track_id", f.track_id},
-                      {"frames_seen", f.frames_seen}});
+                      {"frames_seen", f.frames_seen},
+                      {"missed_frames", f.missed_frames}});
   }
   j["flares"] = flares;
   int accepted = 0;
