@@ -100,6 +100,10 @@ struct Track {
   int bright_hits = 0;
   std::uint8_t detectors = 0;  // detectors seen in any hit
   double last_mahalanobis2 = 0.0;
+  // Normalised innovations squared of the updates while tentative (the confirmation's
+  // consistency test, LifecycleConfig::confirm_max_mean_nis).
+  double tentative_nis_sum = 0.0;
+  int tentative_updates = 0;
   Rejection rejection;
   ArtifactModel artifact;    // set with a rejection when the artifact's motion could be fitted
   int duplicate_frames = 0;  // consecutive frames within the duplicate radius of an older track

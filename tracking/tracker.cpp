@@ -38,6 +38,13 @@ const TrackingConfig& validated(const TrackingConfig& config) {
 
 double seconds(core::UtcNs dt) { return static_cast<double>(dt) * 1e-9; }
 
+// The confirmation's consistency test (LifecycleConfig::confirm_max_mean_nis): the mean
+// normalised innovation squared of the updates while tentative.
+bool fits_one_target(const Track& t, const LifecycleConfig& life) {
+  return life.confirm_max_mean_nis <= 0.0 || t.tentative_updates == 0 ||
+         t.tentative_nis_sum <= life.confirm_max_mean_nis * t.tentative_updates;
+}
+
 // Rank for the duplicate rule: the larger one is kept.
 int keep_rank(const Track& t) {
   if (t.rejected()) return 0;
@@ -217,6 +224,10 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
                                  core::deg2rad(config_.noise.initial_rate_sigma_dps));
       } else {
         t.last_mahalanobis2 = t.filter.update(m.ray_ned, m.cov_ned).mahalanobis2;
+        if (t.status == TrackStatus::kTentative) {
+          t.tentative_nis_sum += t.last_mahalanobis2;
+          ++t.tentative_updates;
+        }
       }
       ++t.hits;
       t.hit_bits |= 1u;
@@ -259,7 +270,8 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   for (Track& t : tracks_) {
     if (t.status == TrackStatus::kDeleted) continue;
     if (t.status == TrackStatus::kTentative) {
-      if (std::popcount(t.hit_bits & window) >= life.confirm_m) {
+      const bool enough = std::popcount(t.hit_bits & window) >= life.confirm_m;
+      if (enough && fits_one_target(t, life)) {
         t.status = TrackStatus::kConfirmed;
         t.ever_confirmed = true;
       } else if (t.consecutive_misses >= life.tentative_max_misses ||

@@ -64,6 +64,7 @@ std::vector<std::string> TrackingConfig::validate() const {
   c.require(lifecycle.confirm_m <= lifecycle.confirm_n,
             "lifecycle.confirm_m = " + std::to_string(lifecycle.confirm_m) +
                 " must not exceed lifecycle.confirm_n = " + std::to_string(lifecycle.confirm_n));
+  c.range("lifecycle.confirm_max_mean_nis", lifecycle.confirm_max_mean_nis, 0.0, 1000.0);
   c.int_range("lifecycle.tentative_max_misses", lifecycle.tentative_max_misses, 1, 64);
   c.positive("lifecycle.coast_max_s", lifecycle.coast_max_s, 60.0);
   c.positive("lifecycle.max_bearing_sigma_deg", lifecycle.max_bearing_sigma_deg, 45.0);

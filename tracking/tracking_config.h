@@ -71,9 +71,15 @@ struct GatingConfig {
 };
 
 struct LifecycleConfig {
-  // Tentative -> confirmed when hits in the last confirm_n frames reach confirm_m.
+  // Tentative -> confirmed when hits in the last confirm_n frames reach confirm_m, and the
+  // measurements were consistent with one target: the mean normalised innovation squared of
+  // its updates while tentative (2 dof each, mean 2 for a target that fits the noise model) is
+  // at most confirm_max_mean_nis. Clutter strung together anywhere inside the gates averages
+  // about half the gate (~7). 5.0 is the 99 % point of chi^2(8) / 4, four updates of a real
+  // target. 0 turns the test off.
   int confirm_m = 5;
   int confirm_n = 7;
+  double confirm_max_mean_nis = 5.0;
   // A tentative track with this many consecutive misses is deleted.
   int tentative_max_misses = 2;
   // A confirmed track coasts at most this long without a hit before it is deleted [s].

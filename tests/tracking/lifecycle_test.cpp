@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "scene.h"
 #include "tracking/bearing.h"
@@ -200,6 +201,42 @@ TEST(Lifecycle, InvalidConfigIsRefusedWithTheKey) {
   ASSERT_FALSE(e.empty());
   EXPECT_NE(e[0].find("lifecycle.confirm_m"), std::string::npos);
   EXPECT_THROW(Tracker{c}, std::invalid_argument);
+}
+
+// Clutter strung together inside the gates (detections jumping 4-6 px from frame to frame around
+// a fixed spot, as the differencing detector's parallax residuals on near terrain do) hits 7 of
+// 7 frames, but its innovations are far larger than the noise model's: never confirmed. A target
+// with the model's pixel noise is confirmed at its fifth hit as before; with the test off the
+// clutter is confirmed too.
+TEST(Lifecycle, ClutterWhoseInnovationsDoNotFitTheNoiseModelIsNotConfirmed) {
+  const core::CameraModel cam = make_camera();
+  const Eigen::Vector3d spot = ned_from_azel(core::deg2rad(5.0), core::deg2rad(-2.0));
+  // 4-6 px apart: inside the gates (with the test off it is confirmed), ~5x the noise model's.
+  const Eigen::Vector2d jumps[] = {{0, 0},  {5, -3.5}, {-4, 3}, {3.5, 4},  {-5, -2},
+                                   {4, -4}, {-3, 5},   {5, 1.5}, {-4, -4}, {2, 5}};
+  const LifecycleConfig defaults;
+  auto confirmed_frame = [&](double max_mean_nis, bool clutter) {
+    TrackingConfig cfg;
+    cfg.lifecycle.confirm_max_mean_nis = max_mean_nis;
+    Tracker tracker(cfg);
+    std::mt19937_64 rng(5);
+    std::normal_distribution<double> noise(0.0, cfg.noise.pixel_sigma_px);
+    for (int k = 0; k < 10; ++k) {
+      const core::FrameMeta m = meta_at(kT0 + k * kFrameNs, {}, ownship_at(0.1 * k));
+      const Eigen::Vector2d px = pixel_of(cam, m, spot) +
+                                 (clutter ? jumps[k] : Eigen::Vector2d(noise(rng), noise(rng)));
+      auto r = tracker.process(frame_input(k, m, cam, {detection_at(cam, px)}));
+      EXPECT_TRUE(r.ok());
+      for (const TrackReport& t : r->tracks) {
+        if (t.valid) return k;
+      }
+    }
+    return -1;
+  };
+  const double nis = defaults.confirm_max_mean_nis;
+  EXPECT_EQ(confirmed_frame(nis, false), 4);
+  EXPECT_EQ(confirmed_frame(nis, true), -1);
+  EXPECT_EQ(confirmed_frame(0.0, true), 4);  // the test off: confirmed
 }
 
 }  // namespace
