@@ -10,7 +10,8 @@ CandidateParams CandidateParams::from_config(const FlareConfig& cfg, int image_w
   p.block = cfg.scaled_odd(cfg.threshold_block_px, image_width);
   p.offset = cfg.threshold_offset;
   p.opening = cfg.opening_px <= 1 ? 1 : cfg.scaled_odd(cfg.opening_px, image_width);
-  p.smooth = cfg.threshold_smooth_px <= 1 ? 1 : cfg.scaled_odd(cfg.threshold_smooth_px, image_width);
+  p.smooth =
+      cfg.threshold_smooth_px <= 1 ? 1 : cfg.scaled_odd(cfg.threshold_smooth_px, image_width);
   p.min_area = std::max(2.0, cfg.scaled_area(cfg.min_area_px, image_width));
   p.max_area = cfg.scaled_area(cfg.max_area_px, image_width);
   p.sun_disk_min_area = cfg.scaled_area(cfg.sun_disk_min_area_px, image_width);

@@ -36,7 +36,7 @@ struct CandidateParams {
   int block = 41;                     // adaptive-threshold window, odd
   double offset = 6.0;                // above the local mean [grey levels]
   int opening = 3;                    // square element, odd; 1 disables the opening
-  int smooth = 5;                     // box the image is averaged over before the test, odd; 1: none
+  int smooth = 5;                     // box averaged over before the test, odd; 1: none
   double min_area = 12.0;             // [px^2]
   double max_area = 12000.0;          // [px^2]
   double sun_disk_min_area = 1500.0;  // [px^2]

@@ -46,7 +46,7 @@ struct HitRecord {
   Eigen::Vector2d pixel{0, 0};                         // primary view's centroid [px]
   Eigen::Vector3d ray_ned{1, 0, 0};                    // unit bearing
   Eigen::Matrix3d R_CN = Eigen::Matrix3d::Identity();  // NED -> camera at that frame
-  bool masked = false;  // in the flare mask: did not update the filter
+  bool masked = false;         // in the flare mask: did not update the filter
   bool masked_centre = false;  // its centroid inside a mask disc (what the flare-mask rule counts)
   // Ownship at that frame (nav valid only).
   bool nav_valid = false;

@@ -357,8 +357,8 @@ TEST(FlareDetector, AFaintSmallGhostIsFoundOnTheSmoothedImage) {
       cfg.declare_unverified = true;
       auto det = FlareDetector::create(cfg);
       EXPECT_TRUE(det.ok());
-      auto r = det->detect(test::render_scene(s), s.camera(), test::sun_with_error(s, 0.0),
-                           nullptr);
+      auto r =
+          det->detect(test::render_scene(s), s.camera(), test::sun_with_error(s, 0.0), nullptr);
       EXPECT_TRUE(r.ok());
       for (const auto& f : r->flares) {
         if ((f.centre_px - s.ghost_px(s.ghosts[0])).norm() < 4.0) {

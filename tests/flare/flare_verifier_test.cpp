@@ -111,7 +111,8 @@ TEST(FlareVerifier, ADeclaredFlareMissingForAFrameStaysDeclaredWhereItsLinePutsI
   const Eigen::Vector2d c(1647.5, 1235.5);
   int f = 0;
   auto line_of = [&](int k) { return line_at(deg2rad(30.0 + 1.0 * k), c, 2000.0); };
-  for (; f < cfg.verify_min_frames; ++f) v.update({cand_at(line_of(f).point(-0.4, 2.0))}, line_of(f));
+  for (; f < cfg.verify_min_frames; ++f)
+    v.update({cand_at(line_of(f).point(-0.4, 2.0))}, line_of(f));
   // Not found for verify_max_missed frames: declared at the predicted position, flagged.
   for (int miss = 1; miss <= cfg.verify_max_missed; ++miss, ++f) {
     const auto flares = v.update({}, line_of(f));
@@ -140,8 +141,7 @@ TEST(FlareVerifier, AFlareSeenInManyFramesIsHeldLongerWhenItDropsOut) {
     for (int f = 0; f < seen; ++f) v.update({cand_at(line.point(0.3, 0.0))}, line);
     int held = 0;
     while (!v.update({}, line).empty()) ++held;
-    const int expected =
-        std::min(cfg.verify_max_missed + seen / 2, cfg.verify_hold_frames);
+    const int expected = std::min(cfg.verify_max_missed + seen / 2, cfg.verify_hold_frames);
     EXPECT_EQ(held, expected) << "seen " << seen;
     EXPECT_EQ(v.track_count(), 0) << "seen " << seen;
   }

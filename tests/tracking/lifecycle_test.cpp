@@ -212,7 +212,7 @@ TEST(Lifecycle, ClutterWhoseInnovationsDoNotFitTheNoiseModelIsNotConfirmed) {
   const core::CameraModel cam = make_camera();
   const Eigen::Vector3d spot = ned_from_azel(core::deg2rad(5.0), core::deg2rad(-2.0));
   // 4-6 px apart: inside the gates (with the test off it is confirmed), ~5x the noise model's.
-  const Eigen::Vector2d jumps[] = {{0, 0},  {5, -3.5}, {-4, 3}, {3.5, 4},  {-5, -2},
+  const Eigen::Vector2d jumps[] = {{0, 0},  {5, -3.5}, {-4, 3},  {3.5, 4}, {-5, -2},
                                    {4, -4}, {-3, 5},   {5, 1.5}, {-4, -4}, {2, 5}};
   const LifecycleConfig defaults;
   auto confirmed_frame = [&](double max_mean_nis, bool clutter) {
@@ -223,8 +223,8 @@ TEST(Lifecycle, ClutterWhoseInnovationsDoNotFitTheNoiseModelIsNotConfirmed) {
     std::normal_distribution<double> noise(0.0, cfg.noise.pixel_sigma_px);
     for (int k = 0; k < 10; ++k) {
       const core::FrameMeta m = meta_at(kT0 + k * kFrameNs, {}, ownship_at(0.1 * k));
-      const Eigen::Vector2d px = pixel_of(cam, m, spot) +
-                                 (clutter ? jumps[k] : Eigen::Vector2d(noise(rng), noise(rng)));
+      const Eigen::Vector2d px =
+          pixel_of(cam, m, spot) + (clutter ? jumps[k] : Eigen::Vector2d(noise(rng), noise(rng)));
       auto r = tracker.process(frame_input(k, m, cam, {detection_at(cam, px)}));
       EXPECT_TRUE(r.ok());
       for (const TrackReport& t : r->tracks) {
