@@ -37,12 +37,7 @@ std::string_view reject_name(RejectReason r) {
   return "off_line";
 }
 
-bool FlareMask::contains(const Eigen::Vector2d& uv) const {
-  for (const auto& d : discs) {
-    if ((uv - d.centre_px).squaredNorm() <= d.radius_px * d.radius_px) return true;
-  }
-  return false;
-}
+bool FlareMask::contains(const Eigen::Vector2d& uv) const { return touches(uv, 0.0); }
 
 bool FlareMask::touches(const Eigen::Vector2d& uv, double radius_px) const {
   for (const auto& d : discs) {

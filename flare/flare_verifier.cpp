@@ -19,6 +19,20 @@ int FlareVerifier::allowed_missed(const Track& tr) const {
   return std::max(max_missed_, std::min(max_missed_ + tr.hits / 2, hold_frames_));
 }
 
+Flare FlareVerifier::declare(const Track& tr, const Eigen::Vector2d& centre_px,
+                             double radius_px) const {
+  Flare f;
+  f.centre_px = centre_px;
+  f.radius_px = radius_px;
+  f.m = tr.m;
+  f.track_id = tr.id;
+  f.frames_seen = tr.hits;
+  f.line_motion_px = tr.line_motion_px;
+  f.confidence = std::min(1.0, static_cast<double>(tr.hits) / (2.0 * min_frames_));
+  f.missed_frames = tr.missed;
+  return f;
+}
+
 void FlareVerifier::reset() {
   tracks_.clear();
   next_id_ = 1;
@@ -67,16 +81,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
     if (track_used[t]) continue;
     ++tr.missed;
     if (tr.hits < min_frames_ || tr.missed > allowed_missed(tr)) continue;
-    Flare f;
-    f.centre_px = predicted[t];
-    f.radius_px = tr.mean_radius_px;
-    f.m = tr.m;
-    f.track_id = tr.id;
-    f.frames_seen = tr.hits;
-    f.line_motion_px = tr.line_motion_px;
-    f.confidence = std::min(1.0, static_cast<double>(tr.hits) / (2.0 * min_frames_));
-    f.missed_frames = tr.missed;
-    declared.push_back(f);
+    declared.push_back(declare(tr, predicted[t], tr.mean_radius_px));
   }
   for (std::size_t k = 0; k < accepted.size(); ++k) {
     const FlareCandidate& cand = accepted[k];
@@ -93,16 +98,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
       tr.mean_radius_px = cand.radius_px;
       tr.hits = 1;
       tracks_.push_back(tr);
-      if (min_frames_ <= 1) {
-        Flare f;
-        f.centre_px = cand.centre_px;
-        f.radius_px = cand.radius_px;
-        f.m = m;
-        f.track_id = tr.id;
-        f.frames_seen = 1;
-        f.confidence = 0.5;
-        declared.push_back(f);
-      }
+      if (min_frames_ <= 1) declared.push_back(declare(tr, cand.centre_px, cand.radius_px));
       continue;
     }
     Track& tr = tracks_[static_cast<std::size_t>(cand_track[k])];
@@ -116,15 +112,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
         (cand.radius_px - tr.mean_radius_px) / static_cast<double>(std::min(tr.hits, 8));
     tr.missed = 0;
     if (tr.hits >= min_frames_) {
-      Flare f;
-      f.centre_px = cand.centre_px;
-      f.radius_px = std::max(cand.radius_px, tr.mean_radius_px);
-      f.m = m;
-      f.track_id = tr.id;
-      f.frames_seen = tr.hits;
-      f.line_motion_px = tr.line_motion_px;
-      f.confidence = std::min(1.0, static_cast<double>(tr.hits) / (2.0 * min_frames_));
-      declared.push_back(f);
+      declared.push_back(declare(tr, cand.centre_px, std::max(cand.radius_px, tr.mean_radius_px)));
     }
   }
   tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(),

@@ -75,6 +75,8 @@ class FlareVerifier {
   int max_missed_;
   int hold_frames_;
   int allowed_missed(const Track& tr) const;
+  // The flare a track declares this frame, at centre_px with radius_px.
+  Flare declare(const Track& tr, const Eigen::Vector2d& centre_px, double radius_px) const;
   std::vector<Track> tracks_;
   int next_id_ = 1;
   int frames_ = 0;
