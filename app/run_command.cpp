@@ -165,7 +165,7 @@ int run(const RunArgs& a) {
   // frame path; --speed max keeps the in-place, deterministic horizon of the evaluation.
   std::unique_ptr<HorizonRefresher> horizon;
   if (live || cfg.source->speed > 0) {
-    horizon = std::make_unique<HorizonRefresher>(chain.dtm(), terrain::HorizonOptions{});
+    horizon = std::make_unique<HorizonRefresher>(chain.dtm(), chain.horizon_options());
     chain.set_horizon_source([h = horizon.get()](const core::Geodetic& g) { return h->at(g); });
   }
   std::vector<capture::ReplayEvent> schedule;

@@ -101,7 +101,7 @@ Result<core::SequenceDescription> sequence_from_root(const YAML::Node& root,
   YamlMap m(root, file, "");
   AOTRACK_CFG_CHECK(m.require_map());
   m.allow({"format_version", "name", "description", "start_utc", "cameras", "nav", "attitude",
-           "dtm", "truth"});
+           "dtm", "flat_ground_height_m", "truth"});
   core::SequenceDescription d;
   AOTRACK_CFG_TRY(version, m.integer("format_version", core::kSequenceFormatVersion,
                                      core::kSequenceFormatVersion));
@@ -168,6 +168,8 @@ Result<core::SequenceDescription> sequence_from_root(const YAML::Node& root,
   }
   AOTRACK_CFG_TRY(dtm, m.opt_text("dtm"));
   if (dtm) d.dtm = *dtm;
+  AOTRACK_CFG_TRY(ground, m.opt_number("flat_ground_height_m", -500.0, 9000.0));
+  d.flat_ground_height_m = ground;
   if (m.has("truth")) {
     YamlMap tr(m.get("truth"), file, "truth");
     AOTRACK_CFG_CHECK(tr.require_map());
@@ -311,6 +313,9 @@ std::string sequence_yaml_string(const core::SequenceDescription& d) {
   }
   if (!d.dtm.empty()) {
     out << YAML::Key << "dtm" << YAML::Value << YAML::DoubleQuoted << d.dtm.generic_string();
+  }
+  if (d.flat_ground_height_m) {
+    out << YAML::Key << "flat_ground_height_m" << YAML::Value << num(*d.flat_ground_height_m);
   }
   if (d.truth.any()) {
     out << YAML::Key << "truth" << YAML::Value << YAML::BeginMap;

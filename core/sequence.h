@@ -93,6 +93,10 @@ struct SequenceDescription {
   std::optional<NavSourceSpec> nav;
   std::optional<AttitudeSourceSpec> attitude;
   std::filesystem::path dtm;  // optional; a GDAL-readable elevation model
+  // Optional: the height above the WGS84 ellipsoid of the ground where no DTM describes it
+  // (the simulator's flat ground) [m]. Without a DTM the pipeline intersects rays with, and
+  // computes the horizon of, the ellipsoid raised by this height; unset means 0 m.
+  std::optional<double> flat_ground_height_m;
   TruthSpec truth;
 
   const CameraSpec* find_camera(const std::string& id) const;

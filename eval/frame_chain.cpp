@@ -9,6 +9,7 @@
 
 #include "capture/frame_reader.h"
 #include "core/angles.h"
+#include "core/csv.h"
 #include "detectors/differencing_detector.h"
 #include "detectors/infinite_homography.h"
 #include "detectors/morphological_detector.h"
@@ -55,6 +56,7 @@ struct FrameChain::Impl {
   PipelineOptions opt;
   tracking::TrackingConfig tcfg;
   std::shared_ptr<const terrain::Dtm> dtm;
+  terrain::HorizonOptions horizon_options;
   std::optional<terrain::HorizonCache> horizon;
   FrameChain::HorizonSource horizon_source;  // replaces `horizon` when set
   std::shared_ptr<tracking::TerrainQuery> terrain_query;
@@ -142,10 +144,20 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   } else {
     m.st.terrain = "WGS84 ellipsoid (no DTM)";
   }
-  m.horizon.emplace(m.dtm, terrain::HorizonOptions{});
-  m.terrain_query = m.dtm
-                        ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
-                        : std::make_shared<tracking::DtmTerrainQuery>(0.0, terrain::RayOptions{});
+  // The flat ground's height, when the sequence gives it: the surface without a DTM, and the
+  // horizon's floor beyond one.
+  const double ground_m = desc.flat_ground_height_m.value_or(0.0);
+  if (!m.dtm && desc.flat_ground_height_m) {
+    m.st.terrain = "flat ground " + core::format_csv_double(ground_m) +
+                   " m above the WGS84 ellipsoid (no DTM)";
+  }
+  terrain::HorizonOptions hopt;
+  hopt.surface_height_m = ground_m;
+  m.horizon_options = hopt;
+  m.horizon.emplace(m.dtm, hopt);
+  m.terrain_query =
+      m.dtm ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
+            : std::make_shared<tracking::DtmTerrainQuery>(ground_m, terrain::RayOptions{});
 
   auto flare_det = flare::FlareDetector::create(opt.flare);
   if (!flare_det) return core::Error{"flare: " + flare_det.error().message};
@@ -440,6 +452,9 @@ void FrameChain::set_horizon_source(HorizonSource source) {
   impl_->horizon_source = std::move(source);
 }
 std::shared_ptr<const terrain::Dtm> FrameChain::dtm() const { return impl_->dtm; }
+const terrain::HorizonOptions& FrameChain::horizon_options() const {
+  return impl_->horizon_options;
+}
 
 void FrameChain::set_lens_flare_filter(bool on) { impl_->lens_flare_filter = on; }
 void FrameChain::set_differencing(bool on) { impl_->differencing = on; }

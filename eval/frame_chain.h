@@ -109,6 +109,9 @@ class FrameChain {
       std::function<std::shared_ptr<const terrain::HorizonProfile>(const core::Geodetic&)>;
   void set_horizon_source(HorizonSource source);
   std::shared_ptr<const terrain::Dtm> dtm() const;  // null without one (or an unreadable one)
+  // The horizon options the chain uses (the sequence's flat ground height in them), for a
+  // HorizonSource computing the same horizon.
+  const terrain::HorizonOptions& horizon_options() const;
 
   // Tunables (the daemon's SIGHUP reload), safe to call while steps run; they take effect from
   // the next prepare() / detect_diff(). The tracker's flare-motion filter keeps the setting the

@@ -78,7 +78,9 @@ std::string background_of(const std::string& stem) {
 // Simulates into dir unless a sequence made from the same scenario text and size is there.
 core::Result<bool> simulate_cached(const sim::Scenario& scenario, const std::string& text,
                                    const SuiteOptions& opt, const fs::path& dir) {
-  const std::string key = "aotrack-sim-cache v1\nscenario " + std::to_string(fnv1a(text)) +
+  // The first line names the simulator's output revision; a sequence cached by an older one is
+  // simulated again (v2: sequence.yaml carries flat_ground_height_m).
+  const std::string key = "aotrack-sim-cache v2\nscenario " + std::to_string(fnv1a(text)) +
                           "\nsize " + (opt.size.empty() ? "scenario" : opt.size) + "\n";
   const fs::path key_file = dir / ".aotrack-sim-key";
   if (fs::exists(dir / "sequence.yaml") && read_file(key_file) == key) return true;

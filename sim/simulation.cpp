@@ -228,6 +228,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
   att.max_gap_s = std::max(1.0, 3.0 / s.errors.imu.rate_hz);
   desc.attitude = att;
   desc.dtm = s.environment.dtm;
+  desc.flat_ground_height_m = s.environment.ground_alt_m;  // everywhere the DTM does not cover
   core::WriterColumns cols;
   cols.nav_velocity = true;
   cols.nav_fix = true;

@@ -62,15 +62,18 @@ std::string HorizonOptions::validate() const {
   if (!(range_step_ratio > 0) || range_step_ratio > 0.1)
     e << "range_step_ratio " << range_step_ratio << " outside (0, 0.1]; ";
   if (!std::isfinite(max_terrain_m)) e << "max_terrain_m is not finite; ";
+  if (!(std::abs(surface_height_m) <= 1e4))
+    e << "surface_height_m " << surface_height_m << " outside [-1e4, 1e4]; ";
   std::string s = e.str();
   if (s.size() >= 2) s.resize(s.size() - 2);
   return s;
 }
 
-double ellipsoid_dip_rad(double lat_rad, double azimuth_rad, double h_m, double refraction_k) {
-  if (!(h_m > 0)) return 0.0;
+double ellipsoid_dip_rad(double lat_rad, double azimuth_rad, double h_m, double refraction_k,
+                         double surface_m) {
+  if (!(h_m > surface_m)) return 0.0;
   const double r = normal_section_radius(lat_rad, azimuth_rad) / (1.0 - refraction_k);
-  return -std::acos(r / (r + h_m));
+  return -std::acos((r + surface_m) / (r + h_m));
 }
 
 namespace {
@@ -91,8 +94,8 @@ core::Result<HorizonProfile> check(const core::Geodetic& observer, const Horizon
   for (int i = 0; i < n; ++i) {
     HorizonRay& r = p.rays[static_cast<std::size_t>(i)];
     r.azimuth_rad = i * p.options.azimuth_step_rad;
-    r.ellipsoid_rad =
-        ellipsoid_dip_rad(observer.lat_rad, r.azimuth_rad, observer.alt_m, options.refraction_k);
+    r.ellipsoid_rad = ellipsoid_dip_rad(observer.lat_rad, r.azimuth_rad, observer.alt_m,
+                                        options.refraction_k, options.surface_height_m);
   }
   return p;
 }
@@ -110,8 +113,9 @@ core::Result<HorizonProfile> ellipsoid_horizon(const core::Geodetic& observer,
     r.coverage = Coverage::kOutside;
     r.covered_m = 0.0;
     const double rr =
-        normal_section_radius(observer.lat_rad, r.azimuth_rad) / (1.0 - options.refraction_k);
-    const double h = std::max(0.0, observer.alt_m);
+        normal_section_radius(observer.lat_rad, r.azimuth_rad) / (1.0 - options.refraction_k) +
+        options.surface_height_m;
+    const double h = std::max(0.0, observer.alt_m - options.surface_height_m);
     r.distance_m = std::sqrt(h * (2.0 * rr + h));  // to the tangent point
   }
   return p;

@@ -43,6 +43,9 @@ struct HorizonOptions {
   double min_step_m = 0.0;                        // [m]; 0 = half the DTM's finest post spacing
   double range_step_ratio = 1e-3;                 // step grows as s * ratio (1 mrad)
   double max_terrain_m = 9000.0;                  // no terrain is higher [m] (early stop)
+  // The ellipsoid's horizon is that of the ellipsoid raised by this height [m]: the flat
+  // ground of a sequence without a DTM, or the ground beyond one.
+  double surface_height_m = 0.0;
   std::string validate() const;  // every violated constraint, named; empty when valid
 };
 
@@ -87,8 +90,10 @@ core::Result<HorizonProfile> compute_horizon(DtmSampler& sampler, const core::Ge
 core::Result<HorizonProfile> ellipsoid_horizon(const core::Geodetic& observer,
                                                const HorizonOptions& options = {});
 
-// Dip of the ellipsoid's horizon [rad] (<= 0) seen from height h_m above it in one azimuth.
-double ellipsoid_dip_rad(double lat_rad, double azimuth_rad, double h_m, double refraction_k);
+// Dip of the horizon [rad] (<= 0) of the ellipsoid raised by surface_m, seen from height h_m
+// above the ellipsoid in one azimuth; 0 at or below the surface.
+double ellipsoid_dip_rad(double lat_rad, double azimuth_rad, double h_m, double refraction_k,
+                         double surface_m = 0.0);
 
 // Keeps one horizon profile and recomputes it only when the observer has moved by more than
 // min(max_move_m, max_error_rad * profile.min_distance_m) since it was computed: the bound on

@@ -38,6 +38,7 @@ nav:
 attitude:
   file: att.csv
 dtm: dem.tif
+flat_ground_height_m: 450.5
 truth:
   ownship: truth/ownship.csv
   sky_mask: truth/sky_mask
@@ -90,6 +91,8 @@ TEST(SequenceYaml, ParsesAFullDescription) {
   EXPECT_EQ(d.attitude->file, "att.csv");
   EXPECT_DOUBLE_EQ(d.attitude->max_gap_s, 1.0);
   EXPECT_EQ(d.dtm, "dem.tif");
+  ASSERT_TRUE(d.flat_ground_height_m);
+  EXPECT_DOUBLE_EQ(*d.flat_ground_height_m, 450.5);
   EXPECT_EQ(d.truth.ownship, "truth/ownship.csv");
   EXPECT_TRUE(d.truth.intruders.empty());
 }
@@ -125,6 +128,7 @@ TEST(SequenceYaml, SaveThenLoadGivesTheSameDescription) {
   EXPECT_EQ(a.nav->max_gap_s, b.nav->max_gap_s);
   EXPECT_EQ(a.attitude->file, b.attitude->file);
   EXPECT_EQ(a.dtm, b.dtm);
+  EXPECT_EQ(a.flat_ground_height_m, b.flat_ground_height_m);
   EXPECT_EQ(a.truth.ownship, b.truth.ownship);
   EXPECT_EQ(a.truth.sky_mask, b.truth.sky_mask);
 }
@@ -146,6 +150,19 @@ TEST(SequenceYaml, OutOfRangeNamesTheRange) {
   expect_error(replace(kGood, "max_gap_s: 2.5", "max_gap_s: -1"),
                "sequence.yaml:23:", "nav.max_gap_s");
   expect_error(replace(kGood, "hfov_deg: 60", "hfov_deg: .nan"), "sequence.yaml:7:", "hfov_deg");
+  expect_error(replace(kGood, "flat_ground_height_m: 450.5", "flat_ground_height_m: 12000"),
+               "sequence.yaml:27:", "flat_ground_height_m");
+}
+
+TEST(SequenceYaml, WithoutAFlatGroundHeightItStaysUnset) {
+  auto r = parse(replace(kGood, "flat_ground_height_m: 450.5\n", ""));
+  ASSERT_TRUE(r) << r.error().message;
+  EXPECT_FALSE(r->flat_ground_height_m);
+  const fs::path file = fs::path(::testing::TempDir()) / "no_ground_sequence.yaml";
+  ASSERT_TRUE(save_sequence_yaml(*r, file));
+  auto back = load_sequence_yaml(file);
+  ASSERT_TRUE(back) << back.error().message;
+  EXPECT_FALSE(back->flat_ground_height_m);
 }
 
 TEST(SequenceYaml, UnknownKeysAreRejected) {

@@ -83,6 +83,9 @@ TEST_F(ReplayPipeline, ThreadedEqualsSequentialAndTracksTheIntruder) {
   ASSERT_FALSE(intr[0]["first_track_distance_m"].is_null()) << summary.dump(2);
   EXPECT_GT(intr[0]["first_track_distance_m"].get<double>(), 300.0);
   EXPECT_GT(intr[0]["first_track_ttc_s"].get<double>(), 3.0);
+  // The simulator's flat ground reached the ground filter and the horizon through sequence.yaml.
+  EXPECT_NE(summary["terrain"].get<std::string>().find("flat ground 450 m"), std::string::npos)
+      << summary["terrain"];
   // Per-stage statistics are filled in.
   EXPECT_EQ(summary["stages"]["flare"]["latency"]["count"], 51);
   EXPECT_GT(summary["end_to_end"]["p99_ms"].get<double>(), 0.0);

@@ -247,6 +247,43 @@ TEST(Horizon, FlatSeaGivesTheGeometricDip) {
   }
 }
 
+// A flat plain 450 m above the ellipsoid: its DTM horizon and the horizon of the ellipsoid
+// raised by 450 m (what the pipeline uses for a simulated flat ground without a DTM) agree,
+// and both differ from the horizon of the ellipsoid itself by far more than that.
+TEST(Horizon, TheRaisedEllipsoidGivesTheHorizonOfAFlatPlain) {
+  const auto dir = test::temp_dir("plain");
+  const std::string path = (dir / "plain.tif").string();
+  const double ground = 450.0;
+  test::write_geographic_dem(path, 43.0, 47.0, 8.0, 14.0, 0.01,
+                             [&](double, double) { return ground; });
+  auto dtm = Dtm::open(path);
+  ASSERT_TRUE(dtm);
+  DtmSampler s = (*dtm)->sampler();
+  for (double h : {900.0, 2000.0}) {
+    const core::Geodetic obs = core::Geodetic::from_deg(45.0, 11.0, h);
+    HorizonOptions o;
+    o.azimuth_step_rad = deg2rad(30);
+    o.max_range_m = 220e3;
+    auto prof = compute_horizon(s, obs, o);
+    ASSERT_TRUE(prof);
+    auto sea = ellipsoid_horizon(obs, o);
+    o.surface_height_m = ground;
+    auto raised = ellipsoid_horizon(obs, o);
+    ASSERT_TRUE(sea && raised);
+    for (std::size_t i = 0; i < prof->rays.size(); ++i) {
+      const HorizonRay& r = prof->rays[i];
+      EXPECT_NEAR(raised->rays[i].boundary_rad, r.elevation_rad, 3e-5) << "h " << h << " ray " << i;
+      EXPECT_NEAR(raised->rays[i].distance_m, r.distance_m, 0.05 * r.distance_m);
+      EXPECT_GT(raised->rays[i].boundary_rad - sea->rays[i].boundary_rad, 1e-3);
+    }
+  }
+  // At or below the surface the dip is 0; invalid heights are named.
+  EXPECT_EQ(ellipsoid_dip_rad(0.8, 0.0, 400.0, 0.0, 450.0), 0.0);
+  HorizonOptions bad;
+  bad.surface_height_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(bad.validate().find("surface_height_m"), std::string::npos);
+}
+
 // Elevation seen from obs of a point, exactly (ECEF -> NED).
 double elevation_of(const core::Geodetic& obs, const core::Geodetic& p) {
   const Eigen::Vector3d v = core::LocalNed(obs).ned_from_geodetic(p);
