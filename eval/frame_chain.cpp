@@ -115,7 +115,13 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   if (desc.cameras.empty()) return core::Error{seq.dir.string() + ": the sequence has no camera"};
 
   // Terrain: the sequence's DTM (heights corrected to the ellipsoid when the EGM96 grid is
-  // there, as the simulator does), else the ellipsoid.
+  // there, as the simulator does), else the ellipsoid, raised by the sequence's flat ground
+  // height when it gives one.
+  const double ground_m = desc.flat_ground_height_m.value_or(0.0);
+  const std::string surface =
+      desc.flat_ground_height_m
+          ? "flat ground " + core::format_csv_double(ground_m) + " m above the WGS84 ellipsoid"
+          : std::string("WGS84 ellipsoid");
   if (opt.use_dtm && !desc.dtm.empty()) {
     std::string path = seq.resolve(desc.dtm).string();
     std::string where;
@@ -137,20 +143,14 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
       m.dtm = *d;
       m.st.terrain = "DTM " + path + where;
     } else if (opt.continue_without_unreadable_dtm) {
-      m.st.terrain = "WGS84 ellipsoid: DTM " + path + " unreadable: " + d.error().message;
+      m.st.terrain = surface + ": DTM " + path + " unreadable: " + d.error().message;
     } else {
       return core::Error{"DTM " + path + ": " + d.error().message};
     }
   } else {
-    m.st.terrain = "WGS84 ellipsoid (no DTM)";
+    m.st.terrain = surface + " (no DTM)";
   }
-  // The flat ground's height, when the sequence gives it: the surface without a DTM, and the
-  // horizon's floor beyond one.
-  const double ground_m = desc.flat_ground_height_m.value_or(0.0);
-  if (!m.dtm && desc.flat_ground_height_m) {
-    m.st.terrain = "flat ground " + core::format_csv_double(ground_m) +
-                   " m above the WGS84 ellipsoid (no DTM)";
-  }
+  // The flat ground's height is also the horizon's floor beyond a DTM.
   terrain::HorizonOptions hopt;
   hopt.surface_height_m = ground_m;
   m.horizon_options = hopt;
