@@ -27,6 +27,7 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
     flares.push_back({{"x", f.centre_px.x()},
                       {"y", f.centre_px.y()},
                       {"radius", f.radius_px},
+                      {"mask_radius", f.mask_radius_px},
                       {"m", f.m},
                       {"confidence", f.confidence},
                       {"track_id", f.track_id},

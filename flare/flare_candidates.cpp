@@ -190,6 +190,11 @@ void CandidateExtractor::label_and_measure(const cv::Mat& grey, const CandidateP
     c.elongation = std::sqrt(l1 / l2);
     // A uniform disc of radius R has variance R^2 / 4 along every axis.
     c.radius_px = 2.0 * std::sqrt(l1) * map.scale;
+    // A disc cut along a chord keeps its width along the chord (the major axis) and loses extent
+    // across it, its centroid moving into the kept part: a half disc's by 0.42 R, where the
+    // allowance R - 2 sqrt(l2) is 0.47 R. At most R / 2: an elongated blob says little more.
+    c.mask_radius_px =
+        c.radius_px + std::min(2.0 * (std::sqrt(l1) - std::sqrt(l2)), std::sqrt(l1)) * map.scale;
     if (c.elongation > max_elongation) c.reject = RejectReason::kElongated;
     // On a strip (col_shift set) the first and last rows are the window's two edges.
     if (map.col_shift != nullptr) c.window_edges = (m.first_row ? 1 : 0) + (m.last_row ? 1 : 0);

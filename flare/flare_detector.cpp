@@ -243,6 +243,7 @@ void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vec
     for (auto& k : coarse_cands_) {
       k.centre_px = origin + f * k.centre_px;
       k.radius_px *= f;
+      k.mask_radius_px *= f;
       k.area_px *= f * f;
     }
     for (auto& e : coarse_exclusions_) {
@@ -385,13 +386,16 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
       Flare f;
       f.centre_px = cand.centre_px;
       f.radius_px = cand.radius_px;
+      f.mask_radius_px = cand.mask_radius_px;
       f.m = cand.m;
       f.confidence = 0.3;
       r.flares.push_back(f);
     }
   }
   const double margin = cfg_.scaled(cfg_.mask_margin_px, image.cols);
-  for (const auto& f : r.flares) r.mask.discs.push_back({f.centre_px, f.radius_px + margin});
+  for (const auto& f : r.flares) {
+    r.mask.discs.push_back({f.centre_px, std::max(f.radius_px, f.mask_radius_px) + margin});
+  }
   r.time_ms = elapsed_ms(t0);
   return r;
 }

@@ -40,7 +40,11 @@ std::string_view reject_name(RejectReason r);
 struct FlareCandidate {
   Eigen::Vector2d centre_px{0, 0};  // intensity-weighted centroid [px]
   double area_px = 0.0;             // pixel count after the opening [px^2]
-  double radius_px = 0.0;           // largest distance of a pixel from the centre [px]
+  double radius_px = 0.0;           // 2 sqrt(lambda_max): a uniform disc's radius [px]
+  // Radius about centre_px of a disc that covers the whole ghost when an edge of the threshold
+  // cut it along a chord (a ghost straddling the horizon, or at the bright haze over it: the
+  // kept part's centroid lies tens of px from the ghost's centre); radius_px for a whole disc.
+  double mask_radius_px = 0.0;
   double elongation = 1.0;          // sqrt(lambda_max / lambda_min) of the second moments
   double contrast = 0.0;            // mean grey level above the local threshold mean
   double weight = 0.0;              // weight in the line fit and the sweep
@@ -55,6 +59,7 @@ struct FlareCandidate {
 struct Flare {
   Eigen::Vector2d centre_px{0, 0};  // [px]
   double radius_px = 0.0;           // [px], without the mask margin
+  double mask_radius_px = 0.0;      // radius_px + the candidate's reach beyond it [px], no margin
   double m = 0.0;                   // position along the line (c + m (s - c))
   double confidence = 0.0;          // [0, 1]: grows with the frames it was seen consistently
   int track_id = -1;                // id in the verifier; -1 when declared from one frame

@@ -24,6 +24,7 @@ Flare FlareVerifier::declare(const Track& tr, const Eigen::Vector2d& centre_px,
   Flare f;
   f.centre_px = centre_px;
   f.radius_px = radius_px;
+  f.mask_radius_px = radius_px + tr.mask_extra_px;
   f.m = tr.m;
   f.track_id = tr.id;
   f.frames_seen = tr.hits;
@@ -96,6 +97,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
       tr.last_px = cand.centre_px;
       tr.radius_px = cand.radius_px;
       tr.mean_radius_px = cand.radius_px;
+      tr.mask_extra_px = std::max(0.0, cand.mask_radius_px - cand.radius_px);
       tr.hits = 1;
       tracks_.push_back(tr);
       if (min_frames_ <= 1) declared.push_back(declare(tr, cand.centre_px, cand.radius_px));
@@ -107,6 +109,7 @@ std::vector<Flare> FlareVerifier::update(const std::vector<FlareCandidate>& acce
     tr.offset = o;
     tr.last_px = cand.centre_px;
     tr.radius_px = cand.radius_px;
+    tr.mask_extra_px = std::max(0.0, cand.mask_radius_px - cand.radius_px);
     tr.hits += 1;
     tr.mean_radius_px +=
         (cand.radius_px - tr.mean_radius_px) / static_cast<double>(std::min(tr.hits, 8));

@@ -63,6 +63,7 @@ class FlareVerifier {
     Eigen::Vector2d last_px{0, 0};
     double radius_px = 0.0;       // this frame's measured radius
     double mean_radius_px = 0.0;  // running mean over the track's last ~8 hits
+    double mask_extra_px = 0.0;   // the last hit's mask_radius_px - radius_px
     int hits = 0;
     int missed = 0;
     double line_motion_px = 0.0;

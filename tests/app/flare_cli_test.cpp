@@ -53,6 +53,7 @@ TEST(FlareCli, FindsTheLineOfASyntheticFrameWithoutMeta) {
   ASSERT_EQ(j.at("flares").size(), in_image);
   for (const auto& f : j.at("flares")) {
     EXPECT_TRUE(f.contains("x") && f.contains("y") && f.contains("radius"));
+    EXPECT_GE(f.at("mask_radius").get<double>(), f.at("radius").get<double>());
   }
   const cv::Mat m = cv::imread(mask, cv::IMREAD_UNCHANGED);
   ASSERT_FALSE(m.empty());

@@ -7,3 +7,4 @@ aotrack_add_test(flare_window_test SOURCES flare_window_test.cpp LIBS aotrack_fl
 aotrack_add_test(flare_run_components_test SOURCES run_components_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_line_fit_test SOURCES line_fit_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_config_test SOURCES flare_config_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_candidates_test SOURCES flare_candidates_test.cpp LIBS aotrack_flare)
