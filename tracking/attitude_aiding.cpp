@@ -25,17 +25,26 @@ Eigen::Matrix3d orthonormal(const Eigen::Matrix3d& R) {
 
 AttitudeAiding::AttitudeAiding(const AttitudeAidingConfig& config,
                                const Eigen::Matrix3d& source_cov)
-    : config_(config), source_cov_(source_cov) {}
+    : config_(config), source_cov_(source_cov) {
+  const double s0 = 1e-3 * config_.bias_initial_sigma_mrad;
+  P_.bottomRightCorner<3, 3>() = s0 * s0 * Eigen::Matrix3d::Identity();
+}
 
 AidedAttitude AttitudeAiding::restart(std::int64_t frame_index, const Eigen::Matrix3d& R_BN_source,
                                       bool gate_failed) {
   have_ = true;
   last_index_ = frame_index;
   R_ = R_BN_source;
-  P_ = source_cov_;
+  // The bias and its covariance carry over (they belong to the flight's geometry, not to the
+  // frame); the attitude starts from the source, uncorrelated with them.
+  const Eigen::Matrix3d P_bb = P_.bottomRightCorner<3, 3>();
+  P_.setZero();
+  P_.topLeftCorner<3, 3>() = source_cov_;
+  P_.bottomRightCorner<3, 3>() = P_bb;
   AidedAttitude a;
   a.R_BN = R_;
-  a.cov = P_;
+  a.cov = source_cov_;
+  a.bias = bias_;
   a.gate_failed = gate_failed;
   return a;
 }
@@ -55,7 +64,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
     if (!c.image_rotation || c.image_rotation->previous_frame_index != last_index_) continue;
     const ImageRotation& ir = *c.image_rotation;
     const Eigen::Matrix3d R_CB = c.camera.R_CB();
-    const double floor_rad = config_.registration_floor_px / c.camera.K()(0, 0);
+    const double floor_rad = 1e-3 * config_.registration_floor_mrad;
     const Eigen::Matrix3d Q = symmetric(R_CB.transpose() * ir.cov * R_CB) +
                               floor_rad * floor_rad * Eigen::Matrix3d::Identity();
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(Q);
@@ -88,25 +97,41 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
       if (d.dot(r.info * d) > config_.gate_chi2) return restart(frame_index, R_BN_source, true);
     }
   }
-  const Eigen::Matrix3d D = rotation_from_vector(mean) * D0;
+  // The measured rotation less the estimated bias.
+  const Eigen::Matrix3d D = rotation_from_vector(-bias_) * rotation_from_vector(mean) * D0;
 
-  // Predict, then update with the source.
+  // Predict, then update with the source. State: the attitude's correction d (R_true =
+  // exp([d]x) R) and the bias estimate's error c (true bias - bias_): d- = D d - c, c- = c.
+  Matrix6d F = Matrix6d::Identity();
+  F.topLeftCorner<3, 3>() = D;
+  F.topRightCorner<3, 3>() = -Eigen::Matrix3d::Identity();
+  const double walk = 1e-3 * config_.bias_walk_mrad;
+  Matrix6d Qx = Matrix6d::Zero();
+  Qx.topLeftCorner<3, 3>() = Q;
+  Qx.bottomRightCorner<3, 3>() = walk * walk * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d R_pred = orthonormal(D * R_);
-  const Eigen::Matrix3d P_pred = symmetric(D * P_ * D.transpose() + Q);
+  const Matrix6d FPF = F * P_ * F.transpose() + Qx;
+  const Matrix6d P_pred = 0.5 * (FPF + FPF.transpose());
   const Eigen::Vector3d y = log_so3(R_BN_source * R_pred.transpose());
-  const Eigen::Matrix3d S = P_pred + source_cov_;
+  const Eigen::Matrix3d S = P_pred.topLeftCorner<3, 3>() + source_cov_;
   const Eigen::LDLT<Eigen::Matrix3d> s_ldlt(S);
   if (s_ldlt.info() != Eigen::Success || !(y.dot(s_ldlt.solve(y)) <= config_.gate_chi2)) {
     return restart(frame_index, R_BN_source, true);
   }
-  const Eigen::Matrix3d G = s_ldlt.solve(P_pred).transpose();  // P S^-1 (both symmetric)
-  R_ = orthonormal(rotation_from_vector(G * y) * R_pred);
-  P_ = symmetric((Eigen::Matrix3d::Identity() - G) * P_pred);
+  // K = P H' S^-1 with H = [I 0]: the first three columns of P, times S^-1.
+  const Eigen::Matrix<double, 6, 3> PHt = P_pred.leftCols<3>();
+  const Eigen::Matrix<double, 6, 3> K = s_ldlt.solve(PHt.transpose()).transpose();
+  const Eigen::Matrix<double, 6, 1> dz = K * y;
+  R_ = orthonormal(rotation_from_vector(dz.head<3>()) * R_pred);
+  bias_ += dz.tail<3>();
+  const Matrix6d P_new = P_pred - K * PHt.transpose();
+  P_ = 0.5 * (P_new + P_new.transpose());
   last_index_ = frame_index;
 
   AidedAttitude a;
   a.R_BN = R_;
-  a.cov = P_;
+  a.cov = P_.topLeftCorner<3, 3>();
+  a.bias = bias_;
   a.aided = true;
   a.cameras_used = static_cast<int>(rotations.size());
   return a;

@@ -16,12 +16,22 @@
 //     R_k = exp([G y]x) R_k^-,  P = (I - G) P^-.
 // The low frequencies still come from the source (its bias and slow drift are common to every
 // track of a frame and look like ownship motion); its frame-to-frame jitter is what goes. The
-// steady state is about sqrt(Q R): with 0.5 px registration noise at 1550 px focal length and a
-// 0.1 deg source, ~0.04 deg (1 px), against the source's 0.1 deg (2.7 px).
+// steady state is about sqrt(Q R): with 0.35 mrad registration noise (0.5 px at 1427 px focal
+// length) and a 0.1 deg source, ~0.04 deg (1 px there), against the source's 0.1 deg (2.5 px).
+// A bias b per frame of the images' rotation (the translation's parallax) is followed to about
+// b / G, G ~ sqrt(Q / R) the filter's gain: a floor smaller than the real parallax is a bias.
+//
+// The images' rotation is biased where the scene has parallax (over terrain the ground's flow
+// from the translation reads partly as a rotation, the same way every frame), and the filter
+// would follow such a bias b to ~b / G. So the state also holds that bias per frame (body axes),
+// a random walk (config bias_walk_mrad per frame, from bias_initial_sigma_mrad), which the
+// source observes over time, as an INS observes its gyros' bias from GPS: D_k is used as
+// exp(-[b]x) D_k, and with d the attitude correction and c the bias estimate's error,
+// d- = D d - c, c- = c; the source measures d. A restart keeps the bias.
 //
 // Each camera's rotation is turned into body axes through its mount and the cameras' rotations
-// are averaged by their information; Q adds registration_floor_px (at the camera's focal
-// length) to each one's noise-only covariance. The estimate restarts from the source (R_k = S_k,
+// are averaged by their information; Q adds registration_floor_mrad to each one's noise-only
+// covariance. The estimate restarts from the source (R_k = S_k,
 // P = R) when no camera measured the rotation from the frame the last update used (first frame,
 // a frame skipped, differencing off, a clear sky), when a camera's rotation fails the chi2
 // gate against the cameras' mean, or when the source's attitude fails it against the
@@ -44,6 +54,9 @@ struct AidedAttitude {
   bool aided = false;        // propagated with the images' rotation and updated this frame
   int cameras_used = 0;      // cameras whose rotation was used
   bool gate_failed = false;  // restarted because a chi2 gate failed
+  // The images' rotation's estimated bias per frame, about the body axes [rad] (zero until
+  // aided).
+  Eigen::Vector3d bias = Eigen::Vector3d::Zero();
 };
 
 class AttitudeAiding {
@@ -66,8 +79,10 @@ class AttitudeAiding {
   Eigen::Matrix3d source_cov_;
   bool have_ = false;
   std::int64_t last_index_ = -1;
+  using Matrix6d = Eigen::Matrix<double, 6, 6>;
   Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d P_ = Eigen::Matrix3d::Zero();
+  Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();  // of the images' rotation per frame [rad]
+  Matrix6d P_ = Matrix6d::Zero();  // of (attitude correction, bias error)
 };
 
 }  // namespace aotrack::tracking

@@ -52,8 +52,11 @@ std::vector<std::string> TrackingConfig::validate() const {
   c.range("noise.yaw_sigma_deg", noise.yaw_sigma_deg, 0.0, 10.0);
   c.positive("noise.accel_sigma_dps2", noise.accel_sigma_dps2, 100.0);
   c.positive("noise.initial_rate_sigma_dps", noise.initial_rate_sigma_dps, 100.0);
-  c.range("attitude_aiding.registration_floor_px", attitude_aiding.registration_floor_px, 0.0,
+  c.range("attitude_aiding.registration_floor_mrad", attitude_aiding.registration_floor_mrad, 0.0,
           100.0);
+  c.range("attitude_aiding.bias_initial_sigma_mrad", attitude_aiding.bias_initial_sigma_mrad, 0.0,
+          100.0);
+  c.range("attitude_aiding.bias_walk_mrad", attitude_aiding.bias_walk_mrad, 0.0, 100.0);
   c.positive("attitude_aiding.gate_chi2", attitude_aiding.gate_chi2, 1000.0);
   c.positive("gating.gate_chi2", gating.gate_chi2, 1000.0);
   c.positive("gating.max_residual_deg", gating.max_residual_deg, 45.0);

@@ -65,18 +65,21 @@ struct RunErrors {
   double aided_rms_deg = 0;
   double max_aided_deg = 0;
   double reported_sigma_deg = 0;  // mean of the largest axis sigma
+  double mean_error_deg = 0;  // norm of the mean signed error (a bias), after settling
   int aided_frames = 0;
   int gate_failures = 0;
 };
 
 // Frames 0..n-1 with a noisy source; `error_at(k)` the image rotation's error at frame k.
 template <typename ErrorAt>
-RunErrors run(int n, ErrorAt error_at, unsigned seed = 7) {
-  AttitudeAiding aiding(AttitudeAidingConfig{}, attitude_covariance(source_noise()));
+RunErrors run(int n, ErrorAt error_at, unsigned seed = 7,
+              const AttitudeAidingConfig& config = AttitudeAidingConfig{}, int settle = 30) {
+  AttitudeAiding aiding(config, attitude_covariance(source_noise()));
   std::mt19937 rng(seed);
   std::normal_distribution<double> noise(0.0, kSourceSigmaDeg);
   RunErrors e;
   double s2 = 0, a2 = 0, sig = 0;
+  Eigen::Vector3d signed_sum = Eigen::Vector3d::Zero();
   int counted = 0;
   for (int k = 0; k < n; ++k) {
     const Eigen::Vector3d w(noise(rng), noise(rng), noise(rng));
@@ -86,18 +89,21 @@ RunErrors run(int n, ErrorAt error_at, unsigned seed = 7) {
     const AidedAttitude a = aiding.update(k, source, cams);
     e.aided_frames += a.aided;
     e.gate_failures += a.gate_failed;
-    if (k < 30) continue;  // settled
+    if (k < settle) continue;
     const double es = angle_deg(source, true_R_BN(k));
     const double ea = angle_deg(a.R_BN, true_R_BN(k));
     s2 += es * es;
     a2 += ea * ea;
     sig += core::rad2deg(std::sqrt(a.cov.diagonal().maxCoeff()));
     e.max_aided_deg = std::max(e.max_aided_deg, ea);
+    const Eigen::AngleAxisd d(a.R_BN * true_R_BN(k).transpose());
+    signed_sum += core::rad2deg(d.angle()) * d.axis();
     ++counted;
   }
   e.source_rms_deg = std::sqrt(s2 / counted);
   e.aided_rms_deg = std::sqrt(a2 / counted);
   e.reported_sigma_deg = sig / counted;
+  e.mean_error_deg = (signed_sum / counted).norm();
   return e;
 }
 
@@ -125,6 +131,30 @@ TEST(AttitudeAiding, ImageRotationsTakeOutTheSourceJitter) {
   EXPECT_LT(e.reported_sigma_deg, 2.5 * per_axis_rms);
 }
 
+// Over terrain the images' rotation carries the translation's parallax, the same few tenths of
+// a mrad every frame (here 0.01 deg about the camera's x axis, a pitch). Without the bias state
+// the estimate follows it to a steady error of ~bias / gain; with it the source pulls the bias
+// out and the error is the jitter's again.
+TEST(AttitudeAiding, ASteadyRegistrationBiasIsEstimatedNotFollowed) {
+  const auto biased = [](int) { return small_rotation_deg({0.01, 0, 0}); };
+  AttitudeAidingConfig no_bias;
+  no_bias.bias_initial_sigma_mrad = 0.0;
+  no_bias.bias_walk_mrad = 0.0;
+  const RunErrors with = run(600, biased, 7, AttitudeAidingConfig{}, 200);
+  const RunErrors without = run(600, biased, 7, no_bias, 200);
+  const RunErrors unbiased = run(600, [](int) { return Eigen::Matrix3d::Identity(); }, 7,
+                                 AttitudeAidingConfig{}, 200);
+  std::printf("mean error: bias estimated %.4f deg, not estimated %.4f deg, no bias %.4f deg; "
+              "rms %.4f / %.4f / %.4f deg\n",
+              with.mean_error_deg, without.mean_error_deg, unbiased.mean_error_deg,
+              with.aided_rms_deg, without.aided_rms_deg, unbiased.aided_rms_deg);
+  EXPECT_EQ(without.gate_failures, 0);  // a bias the gate does not see
+  EXPECT_GT(without.mean_error_deg, 0.03);
+  EXPECT_LT(with.mean_error_deg, 0.3 * without.mean_error_deg);
+  EXPECT_LT(with.aided_rms_deg, without.aided_rms_deg);
+  EXPECT_LT(with.aided_rms_deg, 0.5 * with.source_rms_deg);
+}
+
 TEST(AttitudeAiding, TheAidingIsOffWhenDisabled) {
   AttitudeAidingConfig off;
   off.enabled = false;
@@ -150,7 +180,7 @@ TEST(AttitudeAiding, ARotationFromAnotherFrameIsNotUsed) {
 
 TEST(AttitudeAiding, ARotationWithoutAUsableCovarianceIsNotUsed) {
   AttitudeAidingConfig no_floor;
-  no_floor.registration_floor_px = 0.0;
+  no_floor.registration_floor_mrad = 0.0;
   AttitudeAiding aiding(no_floor, attitude_covariance(source_noise()));
   aiding.update(0, true_R_BN(0), {});
   CameraDetections c = camera_with_rotation(1);
