@@ -82,7 +82,7 @@ class AttitudeAiding {
   using Matrix6d = Eigen::Matrix<double, 6, 6>;
   Eigen::Matrix3d R_ = Eigen::Matrix3d::Identity();
   Eigen::Vector3d bias_ = Eigen::Vector3d::Zero();  // of the images' rotation per frame [rad]
-  Matrix6d P_ = Matrix6d::Zero();  // of (attitude correction, bias error)
+  Matrix6d P_ = Matrix6d::Zero();                   // of (attitude correction, bias error)
 };
 
 }  // namespace aotrack::tracking

@@ -65,7 +65,7 @@ struct RunErrors {
   double aided_rms_deg = 0;
   double max_aided_deg = 0;
   double reported_sigma_deg = 0;  // mean of the largest axis sigma
-  double mean_error_deg = 0;  // norm of the mean signed error (a bias), after settling
+  double mean_error_deg = 0;      // norm of the mean signed error (a bias), after settling
   int aided_frames = 0;
   int gate_failures = 0;
 };
@@ -142,12 +142,13 @@ TEST(AttitudeAiding, ASteadyRegistrationBiasIsEstimatedNotFollowed) {
   no_bias.bias_walk_mrad = 0.0;
   const RunErrors with = run(600, biased, 7, AttitudeAidingConfig{}, 200);
   const RunErrors without = run(600, biased, 7, no_bias, 200);
-  const RunErrors unbiased = run(600, [](int) { return Eigen::Matrix3d::Identity(); }, 7,
-                                 AttitudeAidingConfig{}, 200);
-  std::printf("mean error: bias estimated %.4f deg, not estimated %.4f deg, no bias %.4f deg; "
-              "rms %.4f / %.4f / %.4f deg\n",
-              with.mean_error_deg, without.mean_error_deg, unbiased.mean_error_deg,
-              with.aided_rms_deg, without.aided_rms_deg, unbiased.aided_rms_deg);
+  const RunErrors unbiased = run(
+      600, [](int) { return Eigen::Matrix3d::Identity(); }, 7, AttitudeAidingConfig{}, 200);
+  std::printf(
+      "mean error: bias estimated %.4f deg, not estimated %.4f deg, no bias %.4f deg; "
+      "rms %.4f / %.4f / %.4f deg\n",
+      with.mean_error_deg, without.mean_error_deg, unbiased.mean_error_deg, with.aided_rms_deg,
+      without.aided_rms_deg, unbiased.aided_rms_deg);
   EXPECT_EQ(without.gate_failures, 0);  // a bias the gate does not see
   EXPECT_GT(without.mean_error_deg, 0.03);
   EXPECT_LT(with.mean_error_deg, 0.3 * without.mean_error_deg);
