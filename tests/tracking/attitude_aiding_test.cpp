@@ -66,6 +66,7 @@ struct RunErrors {
   double max_aided_deg = 0;
   double reported_sigma_deg = 0;  // mean of the largest axis sigma
   double mean_error_deg = 0;      // norm of the mean signed error (a bias), after settling
+  double final_bias_deg = 0;      // norm of the estimated registration bias at the end
   int aided_frames = 0;
   int gate_failures = 0;
 };
@@ -87,6 +88,7 @@ RunErrors run(int n, ErrorAt error_at, unsigned seed = 7,
     std::vector<CameraDetections> cams;
     if (k > 0) cams.push_back(camera_with_rotation(k, error_at(k)));
     const AidedAttitude a = aiding.update(k, source, cams);
+    e.final_bias_deg = core::rad2deg(a.bias.norm());
     e.aided_frames += a.aided;
     e.gate_failures += a.gate_failed;
     if (k < settle) continue;
@@ -152,6 +154,8 @@ TEST(AttitudeAiding, ASteadyRegistrationBiasIsEstimatedNotFollowed) {
   EXPECT_EQ(without.gate_failures, 0);  // a bias the gate does not see
   EXPECT_GT(without.mean_error_deg, 0.03);
   EXPECT_LT(with.mean_error_deg, 0.3 * without.mean_error_deg);
+  EXPECT_NEAR(with.final_bias_deg, 0.01, 0.004);  // the bias itself, estimated
+  EXPECT_EQ(without.final_bias_deg, 0.0);
   EXPECT_LT(with.aided_rms_deg, without.aided_rms_deg);
   EXPECT_LT(with.aided_rms_deg, 0.5 * with.source_rms_deg);
 }
