@@ -151,10 +151,8 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
     m.st.terrain = surface + " (no DTM)";
   }
   // The flat ground's height is also the horizon's floor beyond a DTM.
-  terrain::HorizonOptions hopt;
-  hopt.surface_height_m = ground_m;
-  m.horizon_options = hopt;
-  m.horizon.emplace(m.dtm, hopt);
+  m.horizon_options.surface_height_m = ground_m;
+  m.horizon.emplace(m.dtm, m.horizon_options);
   m.terrain_query =
       m.dtm ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
             : std::make_shared<tracking::DtmTerrainQuery>(ground_m, terrain::RayOptions{});

@@ -14,7 +14,10 @@ Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
   return aa.angle() * aa.axis();
 }
 
-Eigen::Matrix3d symmetric(const Eigen::Matrix3d& m) { return 0.5 * (m + m.transpose()); }
+template <typename Matrix>
+Matrix symmetric(const Matrix& m) {
+  return 0.5 * (m + m.transpose());
+}
 
 // The nearest rotation matrix (re-orthonormalised after products of many updates).
 Eigen::Matrix3d orthonormal(const Eigen::Matrix3d& R) {
@@ -65,7 +68,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
     const ImageRotation& ir = *c.image_rotation;
     const Eigen::Matrix3d R_CB = c.camera.R_CB();
     const double floor_rad = 1e-3 * config_.registration_floor_mrad;
-    const Eigen::Matrix3d Q = symmetric(R_CB.transpose() * ir.cov * R_CB) +
+    const Eigen::Matrix3d Q = symmetric<Eigen::Matrix3d>(R_CB.transpose() * ir.cov * R_CB) +
                               floor_rad * floor_rad * Eigen::Matrix3d::Identity();
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(Q);
     // A rotation without a usable covariance (not finite, or singular with a zero floor) is
@@ -89,7 +92,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
     info += r.info;
     weighted += r.info * r.about_first;
   }
-  const Eigen::Matrix3d Q = symmetric(info.inverse());
+  const Eigen::Matrix3d Q = symmetric<Eigen::Matrix3d>(info.inverse());
   const Eigen::Vector3d mean = Q * weighted;
   if (rotations.size() > 1) {
     for (const BodyRotation& r : rotations) {
@@ -110,8 +113,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
   Qx.topLeftCorner<3, 3>() = Q;
   Qx.bottomRightCorner<3, 3>() = walk * walk * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d R_pred = orthonormal(D * R_);
-  const Matrix6d FPF = F * P_ * F.transpose() + Qx;
-  const Matrix6d P_pred = 0.5 * (FPF + FPF.transpose());
+  const Matrix6d P_pred = symmetric<Matrix6d>(F * P_ * F.transpose() + Qx);
   const Eigen::Vector3d y = log_so3(R_BN_source * R_pred.transpose());
   const Eigen::Matrix3d S = P_pred.topLeftCorner<3, 3>() + source_cov_;
   const Eigen::LDLT<Eigen::Matrix3d> s_ldlt(S);
@@ -124,8 +126,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
   const Eigen::Matrix<double, 6, 1> dz = K * y;
   R_ = orthonormal(rotation_from_vector(dz.head<3>()) * R_pred);
   bias_ += dz.tail<3>();
-  const Matrix6d P_new = P_pred - K * PHt.transpose();
-  P_ = 0.5 * (P_new + P_new.transpose());
+  P_ = symmetric<Matrix6d>(P_pred - K * PHt.transpose());
   last_index_ = frame_index;
 
   AidedAttitude a;

@@ -18,12 +18,11 @@
 // track of a frame and look like ownship motion); its frame-to-frame jitter is what goes. The
 // steady state is about sqrt(Q R): with 0.35 mrad registration noise (0.5 px at 1427 px focal
 // length) and a 0.1 deg source, ~0.04 deg (1 px there), against the source's 0.1 deg (2.5 px).
-// A bias b per frame of the images' rotation (the translation's parallax) is followed to about
-// b / G, G ~ sqrt(Q / R) the filter's gain: a floor smaller than the real parallax is a bias.
 //
 // The images' rotation is biased where the scene has parallax (over terrain the ground's flow
-// from the translation reads partly as a rotation, the same way every frame), and the filter
-// would follow such a bias b to ~b / G. So the state also holds that bias per frame (body axes),
+// from the translation reads partly as a rotation, the same way every frame), and a filter of
+// the attitude alone follows such a bias b per frame to ~b / G, G ~ sqrt(Q / R) its gain. So
+// the state also holds that bias per frame (body axes),
 // a random walk (config bias_walk_mrad per frame, from bias_initial_sigma_mrad), which the
 // source observes over time, as an INS observes its gyros' bias from GPS: D_k is used as
 // exp(-[b]x) D_k, and with d the attitude correction and c the bias estimate's error,

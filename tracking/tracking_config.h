@@ -53,11 +53,10 @@ struct AttitudeAidingConfig {
   // The images' rotation is biased where the scene has parallax: over terrain the ground's flow
   // from the ownship's translation reads partly as a rotation, the same way frame after frame
   // (estimated, not measured: a few tenths of a mrad per frame at 60 m/s 1-2 km above the
-  // ground), and a filter that trusts it
-  // follows it to a steady error of ~bias / gain (1-3 mrad biased bearings in Table I at
-  // 8 MP). The filter estimates that bias (per body axis, per frame) as a random walk from the
-  // source's long-term agreement, as an INS estimates its gyros' bias: its initial sigma and
-  // its walk per frame [mrad]. Both 0: no bias estimated.
+  // ground), and a filter that trusts it follows it to a steady error of ~bias / gain (1-3 mrad
+  // biased bearings in Table I at 8 MP). The filter estimates that bias (per body axis, per frame)
+  // as a random walk from the source's long-term agreement, as an INS estimates its gyros' bias:
+  // its initial sigma and its walk per frame [mrad]. Both 0: no bias estimated.
   double bias_initial_sigma_mrad = 0.5;
   double bias_walk_mrad = 0.01;
   // Chi^2 gate (3 dof; 16.27 = 99.9 %) on the source's attitude against the image-propagated
