@@ -36,15 +36,17 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
   }
   j["flares"] = flares;
   int accepted = 0;
+  int rim_fitted = 0;
   std::map<std::string, int> rejected;
   for (const auto& c : r.candidates) {
     if (c.reject == flare::RejectReason::kNone) {
       ++accepted;
+      rim_fitted += c.rim_fitted ? 1 : 0;
     } else {
       ++rejected[std::string(flare::reject_name(c.reject))];
     }
   }
-  j["candidates"] = {{"accepted", accepted}, {"rejected", rejected}};
+  j["candidates"] = {{"accepted", accepted}, {"rim_fitted", rim_fitted}, {"rejected", rejected}};
   j["time_ms"] = r.time_ms;
   return j;
 }

@@ -9,6 +9,7 @@ add_library(aotrack_flare
   flare_window.cpp
   run_components.cpp
   flare_candidates.cpp
+  ghost_rim.cpp
   line_fit.cpp
   image_direction.cpp
   flare_verifier.cpp

@@ -80,6 +80,7 @@ std::vector<std::string> FlareConfig::validate() const {
   check_range(e, "verify_hold_frames", verify_hold_frames, 0, 100);
   check_range(e, "threshold_smooth_px", threshold_smooth_px, 1, 99);
   check_range(e, "mask_margin_px", mask_margin_px, 0.0, 1000.0);
+  check_range(e, "rim_fit_min_radius_px", rim_fit_min_radius_px, 0.0, 10000.0);
   return e;
 }
 

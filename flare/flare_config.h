@@ -50,6 +50,15 @@ struct FlareConfig {
   double coarse_min_area_px = 2400.0;     // at the reference width [px^2]
   double coarse_max_area_px = 200000.0;   // at the reference width [px^2]
 
+  // A ghost that straddles a change of background (the bright haze over the horizon raises the
+  // threshold's local mean over its upper part) or is wider than the window leaves a component
+  // that is only part of it, centred tens of px from the ghost's centre. Accepted candidates at
+  // least this large (2 sqrt(lambda_max), at the reference width; at least 6 px) are measured
+  // again from their rim, the steepest outward drop along rays from the centroid: centre and
+  // radius of the circle fitted to it when one fits (GhostRimFitter). After the line fit, so
+  // alpha does not change. 0 turns it off.
+  double rim_fit_min_radius_px = 16.0;
+
   // --- refinement -------------------------------------------------------------------------------
   double alpha_threshold_deg = 0.5;  // iterate while |alpha - alpha_new| exceeds this
   int max_iterations = 6;            // of the window / candidates / fit loop

@@ -281,6 +281,21 @@ void FlareDetector::add_coarse_candidates(const cv::Mat& image, const Eigen::Vec
   }
 }
 
+void FlareDetector::measure_rims(const cv::Mat& image) {
+  if (cfg_.rim_fit_min_radius_px <= 0.0) return;
+  const double min_radius = std::max(6.0, cfg_.scaled(cfg_.rim_fit_min_radius_px, image.cols));
+  for (auto& cand : cands_) {
+    if (cand.reject != RejectReason::kNone || cand.radius_px < min_radius) continue;
+    const auto fit = rim_.fit(image, cand.centre_px, cand.radius_px);
+    if (!fit) continue;
+    cand.centre_px = fit->centre_px;
+    cand.radius_px = fit->radius_px;
+    // The circle is the whole ghost; a polygonal aperture's corners reach a little beyond it.
+    cand.mask_radius_px = fit->radius_px + 2.0 * fit->rms_px;
+    cand.rim_fitted = true;
+  }
+}
+
 int FlareDetector::fit_passes(const cv::Mat& image, const Eigen::Vector2d& c, double alpha0_rad,
                               const SunHint& sun, FlareResult& r) {
   const CandidateParams params = CandidateParams::from_config(cfg_, image.cols);
@@ -356,6 +371,7 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
     }
   }
   add_coarse_candidates(image, c, r.alpha_rad, r.window_width_px, sun);
+  measure_rims(image);
   // The last pass's candidates against the final line.
   const FlareWindow win{r.alpha_rad, c, r.window_width_px, image.cols, image.rows};
   LineFrame line;

@@ -27,6 +27,7 @@
 #include "flare/flare_result.h"
 #include "flare/flare_verifier.h"
 #include "flare/flare_window.h"
+#include "flare/ghost_rim.h"
 #include "flare/image_direction.h"
 #include "flare/line_fit.h"
 #include "flare/scratch_buffer.h"
@@ -78,6 +79,9 @@ class FlareDetector {
   // Large faint ghosts (FlareConfig coarse_*): candidates of a wider window about the final line
   // at coarse resolution, appended to cands_ unless a full-resolution candidate covers them.
   // They do not steer the line; they are verified and masked like the others.
+  // The accepted candidates at least cfg.rim_fit_min_radius_px large re-measured from their rims
+  // (GhostRimFitter): centre, radius and mask radius of the circle when one fits.
+  void measure_rims(const cv::Mat& image);
   void add_coarse_candidates(const cv::Mat& image, const Eigen::Vector2d& c, double alpha_rad,
                              double window_width_px, const SunHint& sun);
 
@@ -89,6 +93,7 @@ class FlareDetector {
   std::vector<FlareCandidate> coarse_cands_;
   std::vector<ExclusionDisc> coarse_exclusions_;
   ImageDirectionSearch search_;
+  GhostRimFitter rim_;
   std::vector<FlareCandidate> cands_;
   std::vector<ExclusionDisc> exclusions_;
   std::vector<WeightedPoint> points_;

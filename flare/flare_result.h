@@ -45,6 +45,9 @@ struct FlareCandidate {
   // cut it along a chord (a ghost straddling the horizon, or at the bright haze over it: the
   // kept part's centroid lies tens of px from the ghost's centre); radius_px for a whole disc.
   double mask_radius_px = 0.0;
+  // Centre, radius and mask radius are those of the circle fitted to its rim (GhostRimFitter),
+  // not its moments'.
+  bool rim_fitted = false;
   double elongation = 1.0;          // sqrt(lambda_max / lambda_min) of the second moments
   double contrast = 0.0;            // mean grey level above the local threshold mean
   double weight = 0.0;              // weight in the line fit and the sweep

@@ -8,3 +8,4 @@ aotrack_add_test(flare_run_components_test SOURCES run_components_test.cpp LIBS 
 aotrack_add_test(flare_line_fit_test SOURCES line_fit_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_config_test SOURCES flare_config_test.cpp LIBS aotrack_flare)
 aotrack_add_test(flare_candidates_test SOURCES flare_candidates_test.cpp LIBS aotrack_flare)
+aotrack_add_test(flare_ghost_rim_test SOURCES ghost_rim_test.cpp LIBS aotrack_flare)

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <optional>
 
 #include "core/angles.h"
 #include "tests/flare/synthetic_flare_frame.h"
@@ -322,6 +323,43 @@ TEST(FlareDetector, CoarsePassFindsALargeFaintGhost) {
   auto o = off.detect(img, s.camera(), sun, nullptr);
   ASSERT_TRUE(o.ok());
   EXPECT_FALSE(near_big(*o)) << "found without the coarse pass: the test shows nothing";
+}
+
+// Table I's H at 8 MP: a 66 px ghost just under a horizon with bright haze above it. The haze
+// raises the threshold's local mean over the ghost's upper part, and the component's centroid
+// lies below the ghost's centre; the declared flare is the circle of its rim.
+TEST(FlareDetector, AGhostTheHazeCutIsDeclaredWhereItsRimIs) {
+  test::SyntheticScene s;
+  s.alpha_rad = deg2rad(80.0);
+  s.sun_distance_px = 1000.0;
+  s.ghosts = {{0.4, 12, 40}, {-0.3, 14, 40}, {-0.5, 66, 25}, {-1.1, 10, 45}};
+  cv::Mat img = test::render_scene(s);
+  const Eigen::Vector2d big = s.ghost_px(s.ghosts[2]);
+  img.rowRange(0, static_cast<int>(big.y()) - 68) += cv::Scalar(80);
+  const auto sun = test::sun_with_error(s, deg2rad(0.5));
+  const auto declared_at = [&](const FlareResult& r) -> std::optional<Flare> {
+    for (const auto& f : r.flares) {
+      if ((f.centre_px - big).norm() < 66.0) return f;
+    }
+    return std::nullopt;
+  };
+  auto det = make_detector();
+  auto r = det.detect(img, s.camera(), sun, nullptr);
+  ASSERT_TRUE(r.ok());
+  const auto f = declared_at(*r);
+  ASSERT_TRUE(f.has_value()) << "no flare at the ghost " << big.transpose();
+  EXPECT_LT((f->centre_px - big).norm(), 4.0) << f->centre_px.transpose();
+  EXPECT_NEAR(f->radius_px, 66.0, 4.0);
+  EXPECT_LT(f->mask_radius_px, 75.0);
+
+  FlareConfig moments_cfg;
+  moments_cfg.rim_fit_min_radius_px = 0.0;
+  auto moments = make_detector(moments_cfg);
+  auto m = moments.detect(img, s.camera(), sun, nullptr);
+  ASSERT_TRUE(m.ok());
+  const auto g = declared_at(*m);
+  ASSERT_TRUE(g.has_value());
+  EXPECT_GT((g->centre_px - big).norm(), 15.0) << "the haze cut nothing: the test shows nothing";
 }
 
 TEST(FlareDetector, ReportsNotConvergedWithoutCandidates) {
