@@ -135,6 +135,14 @@ struct DifferencingParams {
   bool detect_dark = true;
   bool detect_bright = true;
   int flare_margin_px = 3;  // flare masks are grown by this before both frames are filled; 0..100
+  // Whether the registration leaves the flare masks' pixels out. Off: the registration sees the
+  // same pixels with the lens flare filter on as off (its robust weights already drop a ghost's
+  // pixels, which move against the scene like any moving object), so the filter changes
+  // nothing away from its flares. On, the few thousand pixels it removes moved the registration
+  // by a fraction of a pixel, and with it marginal detections far from any flare and the
+  // attitude aiding: in Table I's M at 8 MP three of the intruder's detections at 1.4 km were
+  // lost with the filter on (first track 1303 m against 1348 m off; off: 1348 m both ways).
+  bool register_outside_flares = false;
   // Noise: sigma per tile from the median of |I - I_prev,registered| (so parallax and texture
   // raise it); threshold = max(min_threshold_dn, k_sigma * sigma). With a sky mask, sky and
   // ground pixels of a tile get separate estimates, and ground thresholds are multiplied by

@@ -115,10 +115,11 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
 
   // 1. Registration and warp.
   const Eigen::Matrix3d H_imu = infinite_homography(camera, R_current_previous);
-  report.registration =
-      st.registration.refine(cur, current.id, previous.image, previous.id, current.flare_mask,
-                             previous.flare_mask, H_imu, camera.K(), current.sky_mask,
-                             params_.registration);
+  const bool masked = params_.register_outside_flares;
+  report.registration = st.registration.refine(cur, current.id, previous.image, previous.id,
+                                               masked ? current.flare_mask : cv::Mat(),
+                                               masked ? previous.flare_mask : cv::Mat(), H_imu,
+                                               camera.K(), current.sky_mask, params_.registration);
   const Eigen::Matrix3d& H = report.registration.H;
   report.warp = plan_block_warp(H, size, params_.registration.max_block_error_px);
   block_warp(previous.image, cur, H, report.warp, st.warped, st.valid);

@@ -5,6 +5,8 @@
 //  1. Registration: the previous frame is mapped into the current one by the infinite
 //     homography H = K R K^-1 of the IMU rotation between the two frames, refined from the
 //     images (detectors/frame_registration.h), and warped block-wise (detectors/block_warp.h).
+//     The registration ignores the flare masks unless register_outside_flares: the filter then
+//     changes nothing away from its flares.
 //  2. Flares: both frames' flare masks (the previous one moved with H), grown by
 //     flare_margin_px, are filled with the same content in both frames (the current frame's
 //     pixels), so flares that move with the attitude leave no difference and do not raise

@@ -11,20 +11,20 @@
 //      framework, of which ECC is the normalised variant) at the coarse and then the fine level,
 //      on the strongest-gradient template pixel of each of ~4000 cells (sparse direct
 //      alignment): gain and offset normalised over the used pixels, residuals beyond robust_k
-//      sigmas ignored (moving objects, parallax), pixels in either frame's flare mask or
-//      outside the previous frame excluded.
+//      sigmas ignored (moving objects, parallax), pixels in either frame's flare mask (when
+//      given) or outside the previous frame excluded.
 // A level is only accepted if the template's gradients over all usable pixels, along the
 // weakest direction of the normal matrix, carry more than (1 + min_texture_snr) x the energy
 // its noise alone would (the noise's gradient energy measured on the aligned residual of the
 // two frames; a clear sky has no texture); its
 // result is kept only if its standard error at the frame corners is at most
-// max_uncertainty_px, the aligned images correlate at least min_correlation and no point of the frame moves more than max_correction_px from H_imu;
-// otherwise `note` says why and H stays at the last accepted stage (at worst H_imu). A phase
-// correlation result only stands if the coarse alignment started from it is accepted.
-// Levels: the fine level is the one whose width is nearest fine_width_px, the coarse level
-// coarse_steps above it.
-// OpenCV's findTransformECC was measured first: ~1 ms per iteration at 206 x 154 px here, an
-// order of magnitude too slow for the 40 ms budget.
+// max_uncertainty_px, the aligned images correlate at least min_correlation and no point of the
+// frame moves more than max_correction_px from H_imu; otherwise `note` says why and H stays at the
+// last accepted stage (at worst H_imu). A phase correlation result only stands if the coarse
+// alignment started from it is accepted. Levels: the fine level is the one whose width is nearest
+// fine_width_px, the coarse level coarse_steps above it. OpenCV's findTransformECC was measured
+// first: ~1 ms per iteration at 206 x 154 px here, an order of magnitude too slow for the 40 ms
+// budget.
 //
 // State: the pyramid of the last current frame is kept with its id, so that when the next
 // call's previous frame has that id it is not rebuilt. One FrameRegistration per camera, not

@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <map>
+#include <optional>
 
 #include "detectors/infinite_homography.h"
 #include "tests/detectors/rotating_scene.h"
@@ -308,6 +309,47 @@ TEST(DifferencingDetector, FlareFillRemovesFlaresThatMoveWithTheAttitude) {
   EXPECT_TRUE(found(off.dets, cur[0], 5.0));
   EXPECT_TRUE(found(on.dets, cur[0], 5.0));
   EXPECT_GT(on.report.flare_filled_fraction, 0.0);
+}
+
+// The flare mask removes what lies under it and changes nothing else: the registration sees the
+// same pixels with it as without it, so an intruder far from the flares is detected exactly as
+// without the filter (Table I's M at 8 MP lost three marginal detections to the registration's
+// shift when it left the masks' pixels out).
+TEST(DifferencingDetector, TheFlareMaskChangesNothingAwayFromItsFlares) {
+  SceneSpec s;
+  s.seed = 14;
+  const RotatingScene scene(s);
+  const std::vector<cv::Point2d> cur = {{560, 80}};
+  const Eigen::Matrix3d H = infinite_homography(scene.camera, kTrueR);
+  const Eigen::Vector2d q = apply_homography(H.inverse(), {cur[0].x - 8.0, cur[0].y});
+  const std::vector<cv::Point2d> prev = {{q.x(), q.y()}};
+  const auto run = [&](bool with_masks, bool register_outside) {
+    DifferencingParams p;
+    p.register_outside_flares = register_outside;
+    cv::Mat cur_mask;
+    cv::Mat prev_mask;
+    return run_pair(scene, 0, prev, cur, 5, 40, p, 50, kImuError, with_masks ? &cur_mask : nullptr,
+                    with_masks ? &prev_mask : nullptr, true);
+  };
+  const PairResult off = run(false, false);
+  const PairResult on = run(true, false);
+  ASSERT_GT(on.report.flare_filled_fraction, 0.0);
+  EXPECT_EQ(on.report.registration.H, off.report.registration.H);
+  const auto at_intruder = [&](const PairResult& r) -> std::optional<core::Detection> {
+    for (const auto& d : r.dets) {
+      if ((d.centroid_px - Eigen::Vector2d(cur[0].x, cur[0].y)).norm() <= 5.0) return d;
+    }
+    return std::nullopt;
+  };
+  const auto d_off = at_intruder(off);
+  const auto d_on = at_intruder(on);
+  ASSERT_TRUE(d_off.has_value());
+  ASSERT_TRUE(d_on.has_value());
+  EXPECT_EQ(d_on->centroid_px, d_off->centroid_px);
+  EXPECT_EQ(d_on->score, d_off->score);
+  // Leaving the masks' pixels out of the registration moves it.
+  const PairResult outside = run(true, true);
+  EXPECT_NE(outside.report.registration.H, off.report.registration.H);
 }
 
 TEST(DifferencingDetector, DetectionRateAgainstRangeForACrossingIntruder) {
