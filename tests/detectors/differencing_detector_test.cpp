@@ -285,14 +285,26 @@ TEST(DifferencingDetector, TerrainParallaxDoesNotFloodTheDetections) {
   EXPECT_GE(found_tol1[1.0], 2);
 }
 
+// The flare tests' scene: one intruder that moved 8 px against the background between frames.
+struct FlareScene {
+  RotatingScene scene{[] {
+    SceneSpec s;
+    s.seed = 14;
+    return s;
+  }()};
+  std::vector<cv::Point2d> cur = {{560, 80}};
+  std::vector<cv::Point2d> prev = [this] {
+    const Eigen::Matrix3d H = infinite_homography(scene.camera, kTrueR);
+    const Eigen::Vector2d q = apply_homography(H.inverse(), {cur[0].x - 8.0, cur[0].y});
+    return std::vector<cv::Point2d>{{q.x(), q.y()}};
+  }();
+};
+
 TEST(DifferencingDetector, FlareFillRemovesFlaresThatMoveWithTheAttitude) {
-  SceneSpec s;
-  s.seed = 14;
-  const RotatingScene scene(s);
-  const std::vector<cv::Point2d> cur = {{560, 80}};
-  const Eigen::Matrix3d H = infinite_homography(scene.camera, kTrueR);
-  const Eigen::Vector2d q = apply_homography(H.inverse(), {cur[0].x - 8.0, cur[0].y});
-  const std::vector<cv::Point2d> prev = {{q.x(), q.y()}};
+  const FlareScene f;
+  const RotatingScene& scene = f.scene;
+  const std::vector<cv::Point2d>& cur = f.cur;
+  const std::vector<cv::Point2d>& prev = f.prev;
   cv::Mat cur_mask;
   cv::Mat prev_mask;
   const PairResult off =
@@ -316,13 +328,10 @@ TEST(DifferencingDetector, FlareFillRemovesFlaresThatMoveWithTheAttitude) {
 // without the filter (Table I's M at 8 MP lost three marginal detections to the registration's
 // shift when it left the masks' pixels out).
 TEST(DifferencingDetector, TheFlareMaskChangesNothingAwayFromItsFlares) {
-  SceneSpec s;
-  s.seed = 14;
-  const RotatingScene scene(s);
-  const std::vector<cv::Point2d> cur = {{560, 80}};
-  const Eigen::Matrix3d H = infinite_homography(scene.camera, kTrueR);
-  const Eigen::Vector2d q = apply_homography(H.inverse(), {cur[0].x - 8.0, cur[0].y});
-  const std::vector<cv::Point2d> prev = {{q.x(), q.y()}};
+  const FlareScene f;
+  const RotatingScene& scene = f.scene;
+  const std::vector<cv::Point2d>& cur = f.cur;
+  const std::vector<cv::Point2d>& prev = f.prev;
   const auto run = [&](bool with_masks, bool register_outside) {
     DifferencingParams p;
     p.register_outside_flares = register_outside;
