@@ -79,11 +79,11 @@ class FlareDetector {
   // Large faint ghosts (FlareConfig coarse_*): candidates of a wider window about the final line
   // at coarse resolution, appended to cands_ unless a full-resolution candidate covers them.
   // They do not steer the line; they are verified and masked like the others.
+  void add_coarse_candidates(const cv::Mat& image, const Eigen::Vector2d& c, double alpha_rad,
+                             double window_width_px, const SunHint& sun);
   // The accepted candidates at least cfg.rim_fit_min_radius_px large re-measured from their rims
   // (GhostRimFitter): centre, radius and mask radius of the circle when one fits.
   void measure_rims(const cv::Mat& image);
-  void add_coarse_candidates(const cv::Mat& image, const Eigen::Vector2d& c, double alpha_rad,
-                             double window_width_px, const SunHint& sun);
 
   FlareConfig cfg_;
   WindowStrip strip_;

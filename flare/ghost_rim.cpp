@@ -140,10 +140,12 @@ std::optional<RimFit> GhostRimFitter::pass(const Eigen::Vector2d& from, double i
   if (!c) return std::nullopt;
   // One pass of outlier rejection: a ray whose steepest drop is a texture edge beyond the rim.
   residuals_.clear();
-  for (const auto& q : points_)
+  for (const auto& q : points_) {
     residuals_.push_back(std::abs((q.px - c->centre).norm() - c->radius));
-  const double mad = median_of(residuals_);
-  const double keep = std::max({1.5, 3.0 * 1.4826 * mad, 0.02 * radius_px});
+  }
+  // The median absolute residual as the scale (1.4826 x it: a Gaussian's sigma).
+  const double scale = 1.4826 * median_of(residuals_);
+  const double keep = std::max({1.5, 3.0 * scale, 0.02 * radius_px});
   const Circle first = *c;
   points_.erase(std::remove_if(points_.begin(), points_.end(),
                                [&first, keep](const RimPoint& q) {
