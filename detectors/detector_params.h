@@ -141,7 +141,10 @@ struct DifferencingParams {
   // nothing away from its flares. On, the few thousand pixels it removes moved the registration
   // by a fraction of a pixel, and with it marginal detections far from any flare and the
   // attitude aiding: in Table I's M at 8 MP three of the intruder's detections at 1.4 km were
-  // lost with the filter on (first track 1303 m against 1348 m off; off: 1348 m both ways).
+  // lost with the filter on (first track 1303 m against 1348 m without the filter; with this
+  // option off, 1348 m both ways). The price: with the masks left out the registration is
+  // better on a strongly flared frame (G1000 at 8 MP: 75 false tracks with the filter on,
+  // against 95 with this option off; docs/results.md).
   bool register_outside_flares = false;
   // Noise: sigma per tile from the median of |I - I_prev,registered| (so parallax and texture
   // raise it); threshold = max(min_threshold_dn, k_sigma * sigma). With a sky mask, sky and
