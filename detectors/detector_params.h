@@ -136,7 +136,7 @@ struct DifferencingParams {
   bool detect_bright = true;
   int flare_margin_px = 3;  // flare masks are grown by this before both frames are filled; 0..100
   // Whether the registration leaves the flare masks' pixels out. Off: the registration sees the
-  // same pixels with the lens flare filter on as off (its robust weights already drop a ghost's
+  // same pixels with the lens flare filter on as off (its robust weights drop most of a ghost's
   // pixels, which move against the scene like any moving object), so the filter changes
   // nothing away from its flares. On, the few thousand pixels it removes moved the registration
   // by a fraction of a pixel, and with it marginal detections far from any flare and the
