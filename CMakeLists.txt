@@ -41,6 +41,7 @@ endif()
 
 # Modules, lowest first: dependencies point down (app -> modules -> core).
 add_subdirectory(core)
+add_subdirectory(runtime)
 add_subdirectory(config)
 add_subdirectory(flare)
 add_subdirectory(terrain)
@@ -48,6 +49,7 @@ add_subdirectory(detectors)
 add_subdirectory(tracking)
 add_subdirectory(capture)
 add_subdirectory(sim)
+add_subdirectory(pipeline)
 add_subdirectory(eval)
 add_subdirectory(app)
 

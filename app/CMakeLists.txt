@@ -15,6 +15,7 @@ add_library(aotrack_app_commands
   skymask_command.cpp
   eval_command.cpp
   detect_command.cpp
+  config_command.cpp
 )
 target_link_libraries(aotrack_app_commands
   PUBLIC aotrack_core aotrack_config aotrack_flare aotrack_sim aotrack_capture aotrack_terrain aotrack_eval aotrack_detectors CLI11::CLI11 nlohmann_json::nlohmann_json
@@ -27,7 +28,7 @@ add_library(aotrack_app_service
   systemd_notifier.cpp
 )
 target_link_libraries(aotrack_app_service
-  PUBLIC aotrack_core nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::SYSTEMD
+  PUBLIC aotrack_core aotrack_runtime nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::SYSTEMD
   PRIVATE aotrack_warnings)
 
 # The daemon: `aotrack run`.
@@ -36,12 +37,11 @@ add_library(aotrack_app_daemon
   replay_feed.cpp
   live_feed.cpp
   live_source.cpp
-  horizon_refresher.cpp
   preview_writer.cpp
   track_outputs.cpp
 )
 target_link_libraries(aotrack_app_daemon
-  PUBLIC aotrack_app_service aotrack_eval aotrack_capture aotrack_config aotrack_tracking
+  PUBLIC aotrack_app_service aotrack_pipeline aotrack_eval aotrack_capture aotrack_config aotrack_tracking
          aotrack_flare aotrack_terrain CLI11::CLI11 spdlog::spdlog opencv_imgcodecs opencv_imgproc
   PRIVATE aotrack_warnings)
 

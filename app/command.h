@@ -29,5 +29,6 @@ CommandAction add_horizon_command(CLI::App& app);
 CommandAction add_skymask_command(CLI::App& app);
 CommandAction add_eval_command(CLI::App& app);
 CommandAction add_run_command(CLI::App& app);
+CommandAction add_config_command(CLI::App& app);
 
 }  // namespace aotrack::app

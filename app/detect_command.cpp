@@ -16,6 +16,7 @@
 #include "app/command.h"
 #include "app/flare_json.h"
 #include "app/frame_meta_options.h"
+#include "config/algorithm_config.h"
 #include "config/camera_yaml.h"
 #include "core/angles.h"
 #include "core/camera.h"
@@ -40,6 +41,7 @@ struct DetectOptions {
   double hfov_deg = 67.8;
   FrameMetaOptions meta;
   std::string dtm;
+  std::string config;  // flare:, detectors: sections (config/algorithm_config.h)
   bool no_flare = false;
   std::string overlay;
   int overlay_width = 900;
@@ -102,6 +104,12 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
                                    std::to_string(image.cols) + "x" + std::to_string(image.rows));
     }
   }
+  config::AlgorithmConfig algorithms;
+  if (!o.config.empty()) {
+    auto loaded = config::load_algorithm_config(o.config);
+    if (!loaded) return usage_error(name, "--config: " + loaded.error().message);
+    algorithms = std::move(*loaded);
+  }
   auto meta = parse_frame_meta(cmd, o.meta);
   if (!meta) return usage_error(name, meta.error().message);
   if (!o.dtm.empty() && !*meta) {
@@ -131,7 +139,7 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
     out["flare"] = nullptr;
     notes.push_back("flare filter off (--no-flare-filter)");
   } else {
-    flare::FlareConfig cfg;
+    flare::FlareConfig cfg = algorithms.flare;
     cfg.declare_unverified = true;  // one frame: nothing to verify over time
     auto fd = flare::FlareDetector::create(cfg);
     if (!fd) return usage_error(name, fd.error().message);
@@ -169,7 +177,7 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
   }
 
   std::vector<core::Detection> all;
-  const detectors::MorphologicalDetector morph{detectors::MorphologicalParams{}};
+  const detectors::MorphologicalDetector morph{algorithms.detectors.morphological};
   detectors::MorphologicalState ms;
   std::vector<core::Detection> dm;
   auto rm = morph.detect(image, sky, flare_mask, camera, ms, dm);
@@ -184,7 +192,7 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
                           {"rejected_isolation", rm->rejected_isolation},
                           {"removed_by_flare_mask", rm->removed_by_flare_mask}};
   if (!previous.empty()) {
-    const detectors::DifferencingDetector diff{detectors::DifferencingParams{}};
+    const detectors::DifferencingDetector diff{algorithms.detectors.differencing};
     detectors::DifferencingState ds;
     std::vector<core::Detection> dd;
     const detectors::DiffFrame cur{image, flare_mask, sky, 2};
@@ -256,6 +264,10 @@ CommandAction add_detect_command(CLI::App& app) {
       ->capture_default_str()
       ->excludes(cam);
   add_frame_meta_options(cmd, o->meta);
+  cmd->add_option("--config", o->config,
+                  "YAML with flare: and detectors: sections (docs/configuration.md), or a daemon "
+                  "configuration; the flare stage always declares unverified flares here")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--dtm", o->dtm,
                   "DTM raster or directory (any GDAL format) for the sky region; needs the meta "
                   "options. With meta but without --dtm the ellipsoid's horizon is used")

@@ -10,6 +10,7 @@
 #include "app/command.h"
 #include "app/eval_detections_command.h"
 #include "app/eval_flare_command.h"
+#include "config/algorithm_config.h"
 #include "eval/eval_report.h"
 #include "eval/sequence_truth.h"
 #include "eval/suite.h"
@@ -111,19 +112,29 @@ CommandAction add_eval_command(CLI::App& app) {
   su->add_option("--size", s->size,
                  "Render size WxH for the simulation, e.g. 1648x1236 (default: the scenario's)");
   su->add_option("--only", s->only, "Run only scenarios whose file name contains this text");
+  auto algorithms_file = std::make_shared<std::string>();
+  su->add_option("--config", *algorithms_file,
+                 "YAML with flare:, detectors:, fusion:, tracking: sections "
+                 "(docs/configuration.md), or a daemon configuration")
+      ->check(CLI::ExistingFile);
   su->add_flag("--quiet", s->quiet, "No progress on stderr");
   su->add_flag("--simulate-only", s->simulate_only,
                "Only fill the cache with the simulated sequences (no pipeline runs, no table)");
 
   auto flare_action = add_eval_flare_subcommand(*cmd);
   auto detections_action = add_eval_detections_subcommand(*cmd);
-  return [cmd, tr, su, a, s, scenarios, out, flare_action, detections_action]() {
+  return [cmd, tr, su, a, s, scenarios, out, algorithms_file, flare_action, detections_action]() {
     if (auto code = flare_action()) return *code;
     if (auto code = detections_action()) return *code;
     if (tr->parsed()) return run_tracks(*a);
     if (su->parsed()) {
       s->scenarios_dir = *scenarios;
       s->out_dir = *out;
+      if (!algorithms_file->empty()) {
+        auto loaded = config::load_algorithm_config(*algorithms_file);
+        if (!loaded) return usage_error("eval suite", "--config: " + loaded.error().message);
+        s->pipeline.algorithms = std::move(*loaded);
+      }
       auto r = eval::run_suite(*s);
       if (!r) {
         std::cerr << "aotrack eval suite: " << r.error().message << '\n';

@@ -35,7 +35,7 @@ int run_detections(const DetectionsArgs& a, eval::DetectionEvalOptions opt) {
   nlohmann::json j = nlohmann::json::array();
   for (const bool lff : lff_runs) {
     opt.pipeline.lens_flare_filter = lff;
-    eval::PipelineProgress progress;
+    pipeline::PipelineProgress progress;
     if (!a.quiet) {
       progress = [lff](std::int64_t done, std::int64_t total) {
         if (done == total || done % 50 == 0) {

@@ -38,6 +38,7 @@ int main(int argc, char** argv) {
   add(&add_skymask_command);
   add(&add_eval_command);
   add(&add_run_command);
+  add(&add_config_command);
 
   try {
     app.parse(argc, argv);

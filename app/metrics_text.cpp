@@ -18,7 +18,7 @@ void header(std::ostringstream& o, const char* name, const char* type, const cha
 
 }  // namespace
 
-std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& s) {
+std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatus& s) {
   std::ostringstream o;
   header(o, "aotrack_frames_total", "counter", "Frames by outcome.");
   o << "aotrack_frames_total{outcome=\"submitted\"} " << r.submitted << '\n'
@@ -32,7 +32,7 @@ std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& 
          "recent service time).");
   o << "aotrack_frames_refused_admission_total " << r.refused_admission << '\n';
   header(o, "aotrack_stage_latency_seconds", "summary", "Time spent inside each stage.");
-  for (const core::StageReport& st : r.stages) {
+  for (const runtime::StageReport& st : r.stages) {
     const auto& l = st.latency;
     for (auto [q, v] : {std::pair{"0.5", l.p50_ns}, {"0.9", l.p90_ns}, {"0.99", l.p99_ns}}) {
       o << "aotrack_stage_latency_seconds{stage=\"" << st.name << "\",quantile=\"" << q << "\"} "
@@ -43,21 +43,21 @@ std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& 
       << "aotrack_stage_latency_seconds_count{stage=\"" << st.name << "\"} " << l.count << '\n';
   }
   header(o, "aotrack_stage_latency_max_seconds", "gauge", "Largest time inside each stage.");
-  for (const core::StageReport& st : r.stages) {
+  for (const runtime::StageReport& st : r.stages) {
     o << "aotrack_stage_latency_max_seconds{stage=\"" << st.name << "\"} "
       << seconds(st.latency.max_ns) << '\n';
   }
   header(o, "aotrack_stage_deadline_misses_total", "counter",
          "Frames a stage found past their deadline.");
-  for (const core::StageReport& st : r.stages) {
+  for (const runtime::StageReport& st : r.stages) {
     o << "aotrack_stage_deadline_misses_total{stage=\"" << st.name << "\"} " << st.late << '\n';
   }
   header(o, "aotrack_stage_queue_depth", "gauge", "Frames waiting for each stage.");
-  for (const core::StageReport& st : r.stages) {
+  for (const runtime::StageReport& st : r.stages) {
     o << "aotrack_stage_queue_depth{stage=\"" << st.name << "\"} " << st.waiting << '\n';
   }
   header(o, "aotrack_stage_queue_depth_max", "gauge", "Most frames ever waiting for a stage.");
-  for (const core::StageReport& st : r.stages) {
+  for (const runtime::StageReport& st : r.stages) {
     o << "aotrack_stage_queue_depth_max{stage=\"" << st.name << "\"} " << st.waiting_max << '\n';
   }
   header(o, "aotrack_input_queue_depth", "gauge", "Frames waiting to enter the pipeline.");
@@ -107,7 +107,7 @@ std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& 
   return o.str();
 }
 
-nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s) {
+nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus& s) {
   nlohmann::json j;
   j["state"] = s.state;
   j["faults"] = s.faults;
@@ -135,13 +135,13 @@ nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s
                  {"failed", r.failed},               {"degraded", r.degraded},
                  {"refused_admission", r.refused_admission},
                  {"in_flight", r.in_flight},         {"input_queue_depth", r.input_depth}};
-  auto lat = [](const core::LatencySummary& l) {
+  auto lat = [](const runtime::LatencySummary& l) {
     return nlohmann::json{{"p50_ms", l.p50_ns * 1e-6}, {"p90_ms", l.p90_ns * 1e-6},
                           {"p99_ms", l.p99_ns * 1e-6}, {"max_ms", l.max_ns * 1e-6},
                           {"count", l.count}};
   };
   nlohmann::json stages = nlohmann::json::object();
-  for (const core::StageReport& st : r.stages) {
+  for (const runtime::StageReport& st : r.stages) {
     stages[st.name] = {{"latency", lat(st.latency)},
                        {"deadline_misses", st.late},
                        {"queue_depth", st.waiting},

@@ -7,7 +7,7 @@
 #include <optional>
 #include <string>
 
-#include "core/pipeline_config.h"
+#include "runtime/pipeline_config.h"
 
 namespace aotrack::app {
 
@@ -36,7 +36,7 @@ struct ServiceStatus {
   std::optional<MetaCounters> meta;      // live meta inputs
 };
 
-std::string prometheus_text(const core::PipelineReport& r, const ServiceStatus& s);
-nlohmann::json status_json(const core::PipelineReport& r, const ServiceStatus& s);
+std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatus& s);
+nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus& s);
 
 }  // namespace aotrack::app

@@ -11,7 +11,7 @@
 
 namespace aotrack::app {
 
-cv::Mat draw_preview(const eval::CameraFrame& cf, const std::vector<tracking::TrackReport>& tracks,
+cv::Mat draw_preview(const pipeline::CameraFrame& cf, const std::vector<tracking::TrackReport>& tracks,
                      int out_width) {
   cv::Mat out;
   if (cf.image.empty()) return out;
@@ -68,7 +68,7 @@ core::Status PreviewWriter::start() {
   return core::ok_status();
 }
 
-void PreviewWriter::offer(const eval::FrameSet& set, const tracking::TrackerOutput& out) {
+void PreviewWriter::offer(const pipeline::FrameSet& set, const tracking::TrackerOutput& out) {
   if (!thread_.joinable() || set.cameras.empty() || !set.cameras[0].present) return;
   if (set.frame_index % every_n_.load() != 0) return;
   std::lock_guard<std::mutex> l(m_);

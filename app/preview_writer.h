@@ -18,7 +18,7 @@
 #include <thread>
 
 #include "core/status.h"
-#include "eval/frame_chain.h"
+#include "pipeline/frame_chain.h"
 #include "tracking/track_report.h"
 
 namespace aotrack::app {
@@ -32,7 +32,7 @@ class PreviewWriter {
 
   // Creates the directory and starts the writer thread; the error names the directory.
   core::Status start();
-  void offer(const eval::FrameSet& set, const tracking::TrackerOutput& out);
+  void offer(const pipeline::FrameSet& set, const tracking::TrackerOutput& out);
   void set_every_n(int n) { every_n_ = n > 0 ? n : 1; }
   // Waits for the frame being written, then stops the thread.
   void stop();
@@ -44,7 +44,7 @@ class PreviewWriter {
  private:
   struct Job {
     std::int64_t frame_index = 0;
-    eval::CameraFrame camera;
+    pipeline::CameraFrame camera;
     std::vector<tracking::TrackReport> tracks;
   };
   void loop();
@@ -62,7 +62,7 @@ class PreviewWriter {
 };
 
 // Draws one preview image (BGR, `out_width` wide); exposed for tests.
-cv::Mat draw_preview(const eval::CameraFrame& camera,
+cv::Mat draw_preview(const pipeline::CameraFrame& camera,
                      const std::vector<tracking::TrackReport>& tracks, int out_width);
 
 }  // namespace aotrack::app

@@ -4,7 +4,7 @@
 #include <thread>
 
 #include "app/run_feed.h"
-#include "core/pacer.h"
+#include "runtime/pacer.h"
 
 namespace aotrack::app {
 
@@ -19,8 +19,8 @@ FeedResult feed_replay(FeedContext& ctx, const config::LoadedSequence& seq,
   }
   std::stable_sort(events.begin(), events.end(),
                    [](const auto& x, const auto& y) { return x.recorded_utc < y.recorded_utc; });
-  core::RealSleeper sleeper;
-  core::Pacer pacer(ctx.clock, sleeper, opt.speed);
+  runtime::RealSleeper sleeper;
+  runtime::Pacer pacer(ctx.clock, sleeper, opt.speed);
   pacer.start(events.front().recorded_utc);
   for (const capture::ReplayEvent& e : events) {
     if (ctx.stop_requested()) {

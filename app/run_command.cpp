@@ -1,5 +1,5 @@
-// `aotrack run`: the daemon. A staged real-time pipeline (core/frame_pipeline.h) over the
-// detection chain (eval/frame_chain.h), fed by a recorded flight replayed at real-time speed (or
+// `aotrack run`: the daemon. A staged real-time pipeline (runtime/frame_pipeline.h) over the
+// detection chain (pipeline/frame_chain.h), fed by a recorded flight replayed at real-time speed (or
 // a speed factor, or as fast as possible) or by a live camera (V4L2, Aravis) with live meta over
 // UDP; tracks out as JSON lines and UDP datagrams, status and metrics over HTTP on localhost,
 // systemd notify, SIGTERM/SIGINT drain, SIGHUP reload of the tunables.
@@ -18,13 +18,13 @@
 #include <set>
 
 #include "app/command.h"
-#include "app/horizon_refresher.h"
+#include "pipeline/horizon_refresher.h"
 #include "app/live_source.h"
 #include "app/metrics_text.h"
 #include "app/preview_writer.h"
 #include "app/rate_limited_log.h"
 #include "app/run_feed.h"
-#include "app/shared_meta_feed.h"
+#include "pipeline/shared_meta_feed.h"
 #include "app/signal_watcher.h"
 #include "app/status_server.h"
 #include "app/systemd_notifier.h"
@@ -34,9 +34,9 @@
 #include "config/daemon_config.h"
 #include "config/sequence_loader.h"
 #include "core/angles.h"
-#include "core/frame_pipeline.h"
+#include "runtime/frame_pipeline.h"
 #include "eval/eval_report.h"
-#include "eval/frame_chain.h"
+#include "pipeline/frame_chain.h"
 #include "eval/sequence_truth.h"
 #include "eval/track_evaluation.h"
 
@@ -125,9 +125,10 @@ int run(const RunArgs& a) {
     seq = std::move(*loaded);
     for (const auto& w : seq.warnings) spdlog::warn("{}", w.to_string());
   }
-  eval::PipelineOptions popt;
+  pipeline::PipelineOptions popt;
   popt.lens_flare_filter = cfg.lens_flare_filter;
   popt.differencing = cfg.differencing;
+  popt.algorithms = cfg.algorithms;
   popt.use_dtm = true;
   popt.continue_without_unreadable_dtm = true;  // degraded (ellipsoid horizon), not stopped
   if (a.max_frames > 0 && !live) popt.max_frames = a.max_frames;
@@ -140,12 +141,12 @@ int run(const RunArgs& a) {
                cams.end());
     if (cams.empty()) return usage_error("run", "--camera: '" + a.camera + "' is not in the sequence");
   }
-  auto chain_r = live ? eval::FrameChain::create_live(seq, popt) : eval::FrameChain::create(seq, popt);
+  auto chain_r = live ? pipeline::FrameChain::create_live(seq, popt) : pipeline::FrameChain::create(seq, popt);
   if (!chain_r) {
     std::cerr << "aotrack run: " << chain_r.error().message << '\n';
     return kExitFailure;
   }
-  eval::FrameChain& chain = **chain_r;
+  pipeline::FrameChain& chain = **chain_r;
   // A DTM was configured but could not be read: the chain runs on the ellipsoid.
   const bool dtm_unreadable = !seq.description.dtm.empty() && !chain.dtm();
   if (dtm_unreadable) {
@@ -163,9 +164,9 @@ int run(const RunArgs& a) {
   }
   // Paced runs (live, or replay at a real-time speed) recompute the terrain horizon off the
   // frame path; --speed max keeps the in-place, deterministic horizon of the evaluation.
-  std::unique_ptr<HorizonRefresher> horizon;
+  std::unique_ptr<pipeline::HorizonRefresher> horizon;
   if (live || cfg.source->speed > 0) {
-    horizon = std::make_unique<HorizonRefresher>(chain.dtm(), chain.horizon_options());
+    horizon = std::make_unique<pipeline::HorizonRefresher>(chain.dtm(), chain.horizon_options());
     chain.set_horizon_source([h = horizon.get()](const core::Geodetic& g) { return h->at(g); });
   }
   std::vector<capture::ReplayEvent> schedule;
@@ -195,7 +196,7 @@ int run(const RunArgs& a) {
       core::MetaFeedOptions::from(d.nav ? &*d.nav : nullptr, d.attitude ? &*d.attitude : nullptr);
   // Live: the newest sample is held this long past its time (the next one is not in yet).
   if (live) mopt.edge_tolerance_ns = static_cast<std::int64_t>(cfg.meta.max_age_s * 1e9);
-  SharedMetaFeed meta(mopt);
+  pipeline::SharedMetaFeed meta(mopt);
   RateLimitedLog rate_log;
   core::SystemClock clock;
   std::unique_ptr<capture::UdpMetaInput> meta_input;
@@ -246,13 +247,13 @@ int run(const RunArgs& a) {
   std::atomic<double> last_attitude_sigma_deg{0.0};
 
   // --- stages ---
-  core::PipelineStages<eval::FrameSet> st;
-  st.decode = [&](core::PipelineFrame<eval::FrameSet>& f, std::string& err) {
+  runtime::PipelineStages<pipeline::FrameSet> st;
+  st.decode = [&](runtime::PipelineFrame<pipeline::FrameSet>& f, std::string& err) {
     auto s = chain.decode(f.data);
     if (!s) err = s.error().message;
     return static_cast<bool>(s);
   };
-  st.flare = [&](core::PipelineFrame<eval::FrameSet>& f) {
+  st.flare = [&](runtime::PipelineFrame<pipeline::FrameSet>& f) {
     if (auto s = chain.prepare(f.data, meta.at(f.data.utc_ns)); !s) {
       rate_log.warn("prepare", "frame " + std::to_string(f.data.frame_index) + ": " + s.error().message);
     }
@@ -261,15 +262,15 @@ int run(const RunArgs& a) {
       if (cf.flare) last_flare_method = static_cast<int>(cf.flare->method);
     }
   };
-  st.detect_morph = [&](core::PipelineFrame<eval::FrameSet>& f) {
+  st.detect_morph = [&](runtime::PipelineFrame<pipeline::FrameSet>& f) {
     if (auto s = chain.detect_morph(f.data); !s) rate_log.warn("morph", s.error().message);
   };
-  st.detect_diff = [&](core::PipelineFrame<eval::FrameSet>& f) {
+  st.detect_diff = [&](runtime::PipelineFrame<pipeline::FrameSet>& f) {
     if (auto s = chain.detect_diff(f.data); !s) rate_log.warn("diff", s.error().message);
   };
   // Fusion of the two detectors and across cameras runs inside the tracker (tracking/fusion.h).
-  st.fuse = [](core::PipelineFrame<eval::FrameSet>&) {};
-  st.track = [&](core::PipelineFrame<eval::FrameSet>& f) {
+  st.fuse = [](runtime::PipelineFrame<pipeline::FrameSet>&) {};
+  st.track = [&](runtime::PipelineFrame<pipeline::FrameSet>& f) {
     auto r = chain.track(f.data);
     if (!r) {
       rate_log.warn("track", r.error().message);
@@ -296,21 +297,21 @@ int run(const RunArgs& a) {
     }
     if (truth) all_reports.insert(all_reports.end(), r->tracks.begin(), r->tracks.end());
   };
-  st.sink = [&](const core::PipelineFrame<eval::FrameSet>& f) {
-    if (f.ticket.fate == core::FrameFate::kFailed) {
+  st.sink = [&](const runtime::PipelineFrame<pipeline::FrameSet>& f) {
+    if (f.ticket.fate == runtime::FrameFate::kFailed) {
       rate_log.warn("decode", "frame " + std::to_string(f.ticket.source_index) + " failed: " + f.ticket.failure);
-    } else if (f.ticket.fate == core::FrameFate::kLate) {
-      spdlog::debug("frame {} late at {}", f.ticket.source_index, core::stage_name(f.ticket.late_at));
+    } else if (f.ticket.fate == runtime::FrameFate::kLate) {
+      spdlog::debug("frame {} late at {}", f.ticket.source_index, runtime::stage_name(f.ticket.late_at));
       rate_log.warn("late", "frame " + std::to_string(f.ticket.source_index) + " dropped: late at " +
-                                core::stage_name(f.ticket.late_at));
+                                runtime::stage_name(f.ticket.late_at));
     }
   };
-  st.dropped_at_input = [&](const core::FrameTicket& t) {
+  st.dropped_at_input = [&](const runtime::FrameTicket& t) {
     rate_log.warn("input", "frame " + std::to_string(t.source_index) + " dropped at the input queue");
   };
-  core::PipelineConfig pcfg = cfg.pipeline;
+  runtime::PipelineConfig pcfg = cfg.pipeline;
   if (!live && cfg.source->speed == 0) pcfg.deadline_ns = 60'000'000'000;  // as fast as possible
-  core::FramePipeline<eval::FrameSet> pipeline(pcfg, st, clock);
+  runtime::FramePipeline<pipeline::FrameSet> pipeline(pcfg, st, clock);
 
   // --- service ---
   SystemdNotifier notifier;
@@ -420,7 +421,7 @@ int run(const RunArgs& a) {
   if (server) server->stop();
 
   // --- summary ---
-  const core::PipelineReport rep = pipeline.report();
+  const runtime::PipelineReport rep = pipeline.report();
   nlohmann::json summary = status_json(rep, service_status());
   summary["sequence"] = seq.description.name;
   summary["source"] = a.source.empty() ? cfg.source->location : a.source;

@@ -11,20 +11,20 @@
 #include <vector>
 
 #include "app/rate_limited_log.h"
-#include "app/shared_meta_feed.h"
+#include "pipeline/shared_meta_feed.h"
 #include "capture/frame_source.h"
 #include "capture/replay_schedule.h"
 #include "config/sequence_loader.h"
 #include "core/clock.h"
-#include "core/frame_pipeline.h"
-#include "eval/frame_chain.h"
+#include "runtime/frame_pipeline.h"
+#include "pipeline/frame_chain.h"
 
 namespace aotrack::app {
 
 struct FeedContext {
-  core::FramePipeline<eval::FrameSet>& pipeline;
-  const eval::FrameChain& chain;
-  SharedMetaFeed& meta;
+  runtime::FramePipeline<pipeline::FrameSet>& pipeline;
+  const pipeline::FrameChain& chain;
+  pipeline::SharedMetaFeed& meta;
   const core::Clock& clock;
   RateLimitedLog& log;
   std::function<bool()> stop_requested;

@@ -5,5 +5,8 @@ add_library(aotrack_config
   sequence_yaml.cpp
   sequence_loader.cpp
   daemon_config.cpp
+  algorithm_config.cpp
 )
-target_link_libraries(aotrack_config PUBLIC aotrack_core yaml-cpp PRIVATE aotrack_warnings)
+target_link_libraries(aotrack_config
+  PUBLIC aotrack_core aotrack_runtime aotrack_flare aotrack_detectors aotrack_tracking yaml-cpp
+  PRIVATE aotrack_warnings)

@@ -130,7 +130,7 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
   if (root.has("pipeline")) {
     YamlMap p(root.get("pipeline"), name, "pipeline");
     AOTRACK_CFG_CHECK(p.require_map());
-    core::PipelineConfig& pc = c.pipeline;
+    runtime::PipelineConfig& pc = c.pipeline;
     AOTRACK_CFG_TRY(threads, p.opt_integer("threads", 1, 256));
     AOTRACK_CFG_TRY(in_flight, p.opt_integer("max_in_flight", 1, 64));
     AOTRACK_CFG_TRY(queue, p.opt_integer("input_queue_capacity", 1, 1024));
@@ -145,7 +145,7 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     if (slack) pc.degrade_slack_ns = static_cast<std::int64_t>(*slack * 1e6);
     if (policy) {
       pc.drop_policy =
-          *policy == "drop_newest" ? core::DropPolicy::kDropNewest : core::DropPolicy::kDropOldest;
+          *policy == "drop_newest" ? runtime::DropPolicy::kDropNewest : runtime::DropPolicy::kDropOldest;
     }
     if (pc.degrade_slack_ns > pc.deadline_ns) {
       return p.error("degrade_slack_ms", "must not exceed deadline_ms");
@@ -214,6 +214,7 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
   }
   AOTRACK_CFG_TRY(level, root.opt_choice("log_level", {"trace", "debug", "info", "warn", "error"}));
   if (level) c.log_level = *level;
+  AOTRACK_CFG_CHECK(read_algorithm_sections(root, c.algorithms));
   AOTRACK_CFG_CHECK(root.finish());
   if (const std::string e = c.pipeline.validate(); !e.empty()) {
     return core::Error{name + ": pipeline: " + e};
@@ -270,7 +271,7 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
     << YAML::Key << "deadline_ms" << YAML::Value << p.deadline_ns / 1e6                //
     << YAML::Key << "degrade_slack_ms" << YAML::Value << p.degrade_slack_ns / 1e6      //
     << YAML::Key << "drop_policy" << YAML::Value
-    << (p.drop_policy == core::DropPolicy::kDropNewest ? "drop_newest" : "drop_oldest")
+    << (p.drop_policy == runtime::DropPolicy::kDropNewest ? "drop_newest" : "drop_oldest")
     << YAML::EndMap;
   e << YAML::Key << "meta" << YAML::Value << YAML::BeginMap                             //
     << YAML::Key << "bind_address" << YAML::Value << c.meta.bind_address                //
@@ -291,6 +292,7 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
     << c.status.bind_address << YAML::Key << "port" << YAML::Value << c.status.port
     << YAML::EndMap;
   e << YAML::Key << "log_level" << YAML::Value << c.log_level;
+  emit_algorithm_sections(e, c.algorithms);
   e << YAML::EndMap;
   return e.c_str();
 }

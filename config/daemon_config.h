@@ -11,7 +11,8 @@
 #include <string>
 #include <vector>
 
-#include "core/pipeline_config.h"
+#include "config/algorithm_config.h"
+#include "runtime/pipeline_config.h"
 #include "core/result.h"
 #include "core/sequence.h"
 
@@ -78,7 +79,7 @@ struct DaemonConfig {
   std::vector<DaemonCamera> cameras;
   std::optional<SourceConfig> source;  // overridden by --source
   LiveCameraConfig camera_source;
-  core::PipelineConfig pipeline;
+  runtime::PipelineConfig pipeline;
   MetaInputConfig meta;
   std::optional<std::filesystem::path> dtm;
   bool lens_flare_filter = true;  // tunable
@@ -86,6 +87,8 @@ struct DaemonConfig {
   OutputConfig outputs;
   StatusConfig status;
   std::string log_level = "info";  // tunable: trace | debug | info | warn | error
+  // flare:, detectors:, fusion:, tracking: (config/algorithm_config.h); need a restart.
+  AlgorithmConfig algorithms;
 };
 
 core::Result<DaemonConfig> load_daemon_config(const std::filesystem::path& file);

@@ -12,9 +12,6 @@ add_library(aotrack_core
   frame_image.cpp
   meta_feed.cpp
   clock.cpp
-  pacer.cpp
-  latency_histogram.cpp
-  pipeline_config.cpp
 )
 target_include_directories(aotrack_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(aotrack_core PUBLIC Eigen3::Eigen TBB::tbb PRIVATE aotrack_warnings)

@@ -6,7 +6,7 @@
 #include <sstream>
 
 #include "config/sequence_loader.h"
-#include "eval/frame_chain.h"
+#include "pipeline/frame_chain.h"
 #include "eval/sequence_truth.h"
 
 namespace aotrack::eval {
@@ -81,7 +81,7 @@ void score_camera_frame(const std::vector<core::Detection>& morph,
 
 core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::path& dir,
                                                       const DetectionEvalOptions& opt,
-                                                      const PipelineProgress& progress) {
+                                                      const pipeline::PipelineProgress& progress) {
   if (const auto e = opt.validate(); !e.empty())
     return core::Error{"detection evaluation: " + e[0]};
   auto truth = SequenceTruth::load(dir);
@@ -92,9 +92,9 @@ core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::pat
   }
   auto seq = config::load_sequence(dir);
   if (!seq) return seq.error();
-  auto chain_r = FrameChain::create(*seq, opt.pipeline);
+  auto chain_r = pipeline::FrameChain::create(*seq, opt.pipeline);
   if (!chain_r) return chain_r.error();
-  FrameChain& chain = **chain_r;
+  pipeline::FrameChain& chain = **chain_r;
   const core::MetaFeed feed = seq->make_meta_feed();
 
   DetectionEvalReport rep;
@@ -104,12 +104,12 @@ core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::pat
   for (std::size_t i = 0; i + 1 < opt.range_edges_m.size(); ++i) {
     rep.bins.push_back({opt.range_edges_m[i], opt.range_edges_m[i + 1]});
   }
-  const std::size_t total = chain.size();  // honours PipelineOptions::max_frames
+  const std::size_t total = chain.size();  // honours pipeline::PipelineOptions::max_frames
   for (std::size_t row = 0; row < total; ++row) {
-    FrameSet set = chain.make_set(row);
+    pipeline::FrameSet set = chain.make_set(row);
     if (auto s = chain.run_detection(set, feed.at(set.utc_ns)); !s) return s.error();
     for (std::size_t c = 0; c < set.cameras.size(); ++c) {
-      const CameraFrame& cf = set.cameras[c];
+      const pipeline::CameraFrame& cf = set.cameras[c];
       if (!cf.present) continue;
       const std::string& cam = seq->description.cameras[c].id;
       ++rep.camera_frames;

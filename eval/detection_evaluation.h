@@ -3,10 +3,10 @@
 // truth/flare_ghosts.csv), without the tracker: the intruder's detection rate against its range
 // and the false detections per camera frame, for each detector and for either.
 //
-// The frames go through the same chain as the pipeline (eval/frame_chain.h: sky mask from the
+// The frames go through the same chain as the pipeline (pipeline/frame_chain.h: sky mask from the
 // horizon, flare stage when the lens flare filter is on, morphological and differencing
 // detectors behind the flare mask), so "with and without the flare mask" is one run with
-// PipelineOptions::lens_flare_filter on and one with it off.
+// pipeline::PipelineOptions::lens_flare_filter on and one with it off.
 //
 // Matching: a detection matches an intruder of its camera that is in view and not occluded
 // when its centroid lies within match_px + half the intruder's apparent wingspan of the truth
@@ -19,12 +19,12 @@
 #include <vector>
 
 #include "core/result.h"
-#include "eval/pipeline_runner.h"
+#include "pipeline/sequential_runner.h"
 
 namespace aotrack::eval {
 
 struct DetectionEvalOptions {
-  PipelineOptions pipeline;
+  pipeline::PipelineOptions pipeline;
   std::vector<double> range_edges_m = {0, 1000, 2000, 3000, 4000, 5000, 6000, 8000, 12000};
   double match_px = 3.0;
   // Returns the validation errors (empty when valid).
@@ -57,7 +57,7 @@ struct DetectionEvalReport {
 // the file on unreadable input, or when the sequence has no visibility truth.
 core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::path& dir,
                                                       const DetectionEvalOptions& options,
-                                                      const PipelineProgress& progress = {});
+                                                      const pipeline::PipelineProgress& progress = {});
 
 nlohmann::json detection_report_json(const DetectionEvalReport& r);
 // One table of detection rate by range, then false detections per frame, for one or more runs

@@ -124,11 +124,11 @@ RunFigures run_one(const fs::path& seq, const SequenceTruth& truth, bool lff,
   RunFigures f;
   std::error_code ec;
   fs::create_directories(run_dir, ec);
-  PipelineOptions po = opt.pipeline;
+  pipeline::PipelineOptions po = opt.pipeline;
   po.lens_flare_filter = lff;
   const fs::path tracks = run_dir / "tracks.jsonl";
   const auto t0 = std::chrono::steady_clock::now();
-  PipelineProgress progress;
+  pipeline::PipelineProgress progress;
   if (!opt.quiet) {
     progress = [&](std::int64_t done, std::int64_t total) {
       if (done % 25 == 0 || done == total) {
@@ -138,7 +138,7 @@ RunFigures run_one(const fs::path& seq, const SequenceTruth& truth, bool lff,
       }
     };
   }
-  auto st = run_pipeline(seq, po, tracks, progress);
+  auto st = pipeline::run_pipeline(seq, po, tracks, progress);
   f.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!st) {
     f.error = st.error().message;

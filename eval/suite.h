@@ -1,7 +1,7 @@
 #pragma once
 // The paper's Table I over a scenario library (`aotrack eval suite`): for every scenario file,
 // simulate it (sim/, cached by a hash of the scenario file and the render size), run the full
-// pipeline (eval/pipeline_runner.h) with the lens flare filter off and on, score both runs
+// pipeline (pipeline/sequential_runner.h) with the lens flare filter off and on, score both runs
 // (eval/track_evaluation.h), and write per scenario the first-track distance, TTC and false
 // tracks for LFF off against LFF on, as markdown and CSV with PNG plots, beside the paper's
 // figures. A scenario that cannot be simulated or run is listed with its error, not skipped
@@ -19,7 +19,7 @@
 #include <vector>
 
 #include "core/result.h"
-#include "eval/pipeline_runner.h"
+#include "pipeline/sequential_runner.h"
 #include "eval/track_evaluation.h"
 
 namespace aotrack::eval {
@@ -32,7 +32,7 @@ struct SuiteOptions {
   std::string only;                 // run only scenario files whose name contains this
   bool quiet = false;               // no progress on stderr
   bool simulate_only = false;       // fill the cache and stop: no pipeline runs, no table
-  PipelineOptions pipeline;         // lens_flare_filter is set per run
+  pipeline::PipelineOptions pipeline;         // lens_flare_filter is set per run
   EvalOptions evaluation;
 };
 

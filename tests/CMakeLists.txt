@@ -25,7 +25,7 @@ function(aotrack_add_test name)
 endfunction()
 
 # One CMakeLists.txt per module folder lists its tests.
-foreach(module core config flare terrain detectors tracking capture sim eval app integration)
+foreach(module architecture core runtime sequence config flare terrain detectors tracking capture sim pipeline eval app integration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -15,8 +15,7 @@ add_library(aotrack_tracking
   ground_filter.cpp
   tracker.cpp
   track_json.cpp
-  dtm_terrain_query.cpp
 )
 target_link_libraries(aotrack_tracking
-  PUBLIC aotrack_core aotrack_flare aotrack_terrain nlohmann_json::nlohmann_json
+  PUBLIC aotrack_core aotrack_flare nlohmann_json::nlohmann_json
   PRIVATE aotrack_warnings)

@@ -1,7 +1,7 @@
 #pragma once
 // The ground-clutter filter's view of the terrain: where a line of sight first meets the ground.
 // An interface so that tests can give the tracker a synthetic terrain and the pipeline a DTM
-// (tracking/dtm_terrain_query.h). Implementations may keep per-thread caches: one instance per
+// (pipeline/dtm_terrain_query.h). Implementations may keep per-thread caches: one instance per
 // tracker, called from the tracker's thread only.
 
 #include <Eigen/Core>

@@ -13,8 +13,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-eval::CameraFrame frame_with_sky() {
-  eval::CameraFrame cf;
+pipeline::CameraFrame frame_with_sky() {
+  pipeline::CameraFrame cf;
   cf.present = true;
   cf.image = cv::Mat(1000, 2000, CV_8UC1, cv::Scalar(128));
   cf.sky = cv::Mat::zeros(1000, 2000, CV_8UC1);
@@ -68,7 +68,7 @@ TEST(PreviewWriter, WritesEveryNthFrameAsPng) {
   {
     PreviewWriter w(dir, 3);
     ASSERT_TRUE(w.start().ok());
-    eval::FrameSet set;
+    pipeline::FrameSet set;
     set.cameras.push_back(frame_with_sky());
     tracking::TrackerOutput out;
     for (int i = 0; i < 10; ++i) {

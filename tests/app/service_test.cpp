@@ -16,8 +16,8 @@
 namespace aotrack::app {
 namespace {
 
-core::PipelineReport sample_report() {
-  core::PipelineCounters c;
+runtime::PipelineReport sample_report() {
+  runtime::PipelineCounters c;
   c.submitted = 10;
   c.completed = 8;
   c.dropped_late = 1;
@@ -25,7 +25,7 @@ core::PipelineReport sample_report() {
   c.stages[1].latency.record(2'000'000);
   c.stages[1].late = 1;
   c.end_to_end.record(40'000'000);
-  return core::make_report(c, 0, 0);
+  return runtime::make_report(c, 0, 0);
 }
 
 TEST(MetricsText, EveryLineIsValidExposition) {

@@ -16,7 +16,7 @@ TEST(DaemonConfig, ShippedDefaultLoads) {
   EXPECT_EQ(c->cameras[0].spec.intrinsics.width, 3296);
   EXPECT_EQ(c->pipeline.deadline_ns, 100'000'000);
   EXPECT_EQ(c->pipeline.degrade_slack_ns, 25'000'000);
-  EXPECT_EQ(c->pipeline.drop_policy, core::DropPolicy::kDropOldest);
+  EXPECT_EQ(c->pipeline.drop_policy, runtime::DropPolicy::kDropOldest);
   EXPECT_TRUE(c->lens_flare_filter);
   EXPECT_EQ(c->status.bind_address, "127.0.0.1");
   ASSERT_TRUE(c->source);

@@ -1,4 +1,4 @@
-#include "core/frame_pipeline.h"
+#include "runtime/frame_pipeline.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <mutex>
 #include <vector>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
@@ -65,7 +65,7 @@ std::vector<std::uint64_t> iota_vec(std::uint64_t n) {
 }
 
 TEST(FramePipeline, SequentialModeRunsEveryStageInOrder) {
-  ManualClock clock(1000 * kMs);
+  core::ManualClock clock(1000 * kMs);
   Recorder rec;
   PipelineConfig cfg;
   cfg.sequential = true;
@@ -80,7 +80,7 @@ TEST(FramePipeline, SequentialModeRunsEveryStageInOrder) {
 }
 
 TEST(FramePipeline, ThreadedModeKeepsOrderAndRunsBothDetectors) {
-  ManualClock clock(1000 * kMs);
+  core::ManualClock clock(1000 * kMs);
   Recorder rec;
   PipelineConfig cfg;
   cfg.threads = 2;
@@ -106,7 +106,7 @@ TEST(FramePipeline, ThreadedModeKeepsOrderAndRunsBothDetectors) {
 }
 
 TEST(FramePipeline, LateFrameIsDroppedAtTheSinkAndCounted) {
-  ManualClock clock(1000 * kMs);
+  core::ManualClock clock(1000 * kMs);
   Recorder rec;
   PipelineConfig cfg;
   cfg.sequential = true;
@@ -136,7 +136,7 @@ TEST(FramePipeline, LateFrameIsDroppedAtTheSinkAndCounted) {
 }
 
 TEST(FramePipeline, RefusesAtAdmissionAFrameWithLessTimeLeftThanTheServiceTime) {
-  ManualClock clock(1000 * kMs);
+  core::ManualClock clock(1000 * kMs);
   Recorder rec;
   PipelineConfig cfg;
   cfg.threads = 2;
@@ -172,7 +172,7 @@ TEST(FramePipeline, RefusesAtAdmissionAFrameWithLessTimeLeftThanTheServiceTime) 
 }
 
 TEST(FramePipeline, AdmissionIsOpenWhileTheServiceTimeExceedsTheDeadline) {
-  ManualClock clock(1000 * kMs);
+  core::ManualClock clock(1000 * kMs);
   Recorder rec;
   PipelineConfig cfg;
   cfg.threads = 2;
@@ -195,7 +195,7 @@ TEST(FramePipeline, AdmissionIsOpenWhileTheServiceTimeExceedsTheDeadline) {
 }
 
 TEST(FramePipeline, DegradesBySkippingDifferencingBeforeDropping) {
-  ManualClock clock(0);
+  core::ManualClock clock(0);
   Recorder rec;
   PipelineConfig cfg;
   cfg.sequential = true;
@@ -215,7 +215,7 @@ TEST(FramePipeline, DegradesBySkippingDifferencingBeforeDropping) {
 }
 
 TEST(FramePipeline, DecodeFailureReachesTheSinkAsFailed) {
-  ManualClock clock(0);
+  core::ManualClock clock(0);
   Recorder rec;
   PipelineConfig cfg;
   cfg.sequential = true;
@@ -252,7 +252,7 @@ struct Gate {
 };
 
 void run_drop_policy(DropPolicy policy, std::vector<std::uint64_t> expected_dropped) {
-  ManualClock clock(0);
+  core::ManualClock clock(0);
   Recorder rec;
   Gate gate;
   PipelineConfig cfg;
@@ -289,7 +289,7 @@ TEST(FramePipeline, DropOldestDiscardsTheOldestWaitingFrame) {
 TEST(FramePipeline, ThreadedLatenessInvariants) {
   // Slow stages on the injected clock in threaded mode: whatever the interleaving, every
   // accepted frame reaches the sink exactly once, in order, and late frames never reach track.
-  ManualClock clock(0);
+  core::ManualClock clock(0);
   Recorder rec;
   PipelineConfig cfg;
   cfg.threads = 2;
@@ -323,4 +323,4 @@ TEST(PipelineConfig, ValidationNamesTheField) {
 }
 
 }  // namespace
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

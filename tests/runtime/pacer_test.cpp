@@ -1,14 +1,14 @@
-#include "core/pacer.h"
+#include "runtime/pacer.h"
 
 #include <gtest/gtest.h>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 namespace {
 
 constexpr std::int64_t kMs = 1'000'000;
 
 TEST(Pacer, RealTimeMapsRecordedOntoWallTime) {
-  ManualClock clock(5'000 * kMs);
+  core::ManualClock clock(5'000 * kMs);
   ManualSleeper sleeper(clock);
   Pacer p(clock, sleeper, 1.0);
   p.start(1'000 * kMs);
@@ -21,25 +21,25 @@ TEST(Pacer, RealTimeMapsRecordedOntoWallTime) {
 }
 
 TEST(Pacer, SpeedFactorAndAsFastAsPossible) {
-  ManualClock clock(0);
+  core::ManualClock clock(0);
   ManualSleeper sleeper(clock);
   Pacer fast(clock, sleeper, 4.0);
   fast.start(0);
   EXPECT_EQ(fast.wait_until(400 * kMs), 100 * kMs);
   Pacer max(clock, sleeper, 0.0);
   max.start(0);
-  const UtcNs before = clock.now();
+  const core::UtcNs before = clock.now();
   EXPECT_EQ(max.wait_until(10'000 * kMs), before);  // never waits
   EXPECT_EQ(clock.now(), before);
 }
 
 TEST(RealSleeper, ReturnsAtOnceForAPastTime) {
-  SystemClock clock;
+  core::SystemClock clock;
   RealSleeper s;
-  const UtcNs t = clock.now();
+  const core::UtcNs t = clock.now();
   s.sleep_until(t - kMs);
   EXPECT_GE(clock.now(), t);
 }
 
 }  // namespace
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

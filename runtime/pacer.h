@@ -1,68 +1,68 @@
 #pragma once
 // Replay pacing: maps recorded times onto the wall clock at a speed factor and waits until each
-// is due. Waiting goes through a Sleeper so tests advance a ManualClock instead of sleeping.
+// is due. Waiting goes through a Sleeper so tests advance a core::ManualClock instead of sleeping.
 
 #include <cstdint>
 
 #include "core/clock.h"
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 class Sleeper {
  public:
   virtual ~Sleeper() = default;
   // Returns once `clock.now() >= wall` (or at once if it already is).
-  virtual void sleep_until(UtcNs wall) = 0;
+  virtual void sleep_until(core::UtcNs wall) = 0;
 };
 
-// Sleeps on CLOCK_REALTIME (the SystemClock's scale), restarting after signals.
+// Sleeps on CLOCK_REALTIME (the core::SystemClock's scale), restarting after signals.
 class RealSleeper final : public Sleeper {
  public:
-  void sleep_until(UtcNs wall) override;
+  void sleep_until(core::UtcNs wall) override;
 };
 
 // For tests: "sleeping" moves the manual clock forward to the wake-up time.
 class ManualSleeper final : public Sleeper {
  public:
-  explicit ManualSleeper(ManualClock& clock) : clock_(clock) {}
-  void sleep_until(UtcNs wall) override {
+  explicit ManualSleeper(core::ManualClock& clock) : clock_(clock) {}
+  void sleep_until(core::UtcNs wall) override {
     if (clock_.now() < wall) clock_.set(wall);
   }
 
  private:
-  ManualClock& clock_;
+  core::ManualClock& clock_;
 };
 
 class Pacer {
  public:
   // speed: 1 = real time, 2 = twice as fast, 0 = as fast as possible (never waits).
-  Pacer(const Clock& clock, Sleeper& sleeper, double speed)
+  Pacer(const core::Clock& clock, Sleeper& sleeper, double speed)
       : clock_(clock), sleeper_(sleeper), speed_(speed) {}
 
   // Anchors recorded time t0 to the current wall time.
-  void start(UtcNs recorded_t0) {
+  void start(core::UtcNs recorded_t0) {
     recorded_t0_ = recorded_t0;
     wall_t0_ = clock_.now();
   }
   // The wall time at which recorded time t is due (now, for as-fast-as-possible).
-  UtcNs wall_for(UtcNs recorded) const {
+  core::UtcNs wall_for(core::UtcNs recorded) const {
     if (speed_ <= 0) return clock_.now();
-    return wall_t0_ + static_cast<UtcNs>(static_cast<double>(recorded - recorded_t0_) / speed_);
+    return wall_t0_ + static_cast<core::UtcNs>(static_cast<double>(recorded - recorded_t0_) / speed_);
   }
   // Waits until recorded time t is due and returns that wall time.
-  UtcNs wait_until(UtcNs recorded) {
-    const UtcNs w = wall_for(recorded);
+  core::UtcNs wait_until(core::UtcNs recorded) {
+    const core::UtcNs w = wall_for(recorded);
     if (speed_ > 0) sleeper_.sleep_until(w);
     return w;
   }
   double speed() const { return speed_; }
 
  private:
-  const Clock& clock_;
+  const core::Clock& clock_;
   Sleeper& sleeper_;
   double speed_;
-  UtcNs recorded_t0_ = 0;
-  UtcNs wall_t0_ = 0;
+  core::UtcNs recorded_t0_ = 0;
+  core::UtcNs wall_t0_ = 0;
 };
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

@@ -10,9 +10,9 @@
 #include "terrain/ray_terrain.h"
 #include "tracking/terrain_query.h"
 
-namespace aotrack::tracking {
+namespace aotrack::pipeline {
 
-class DtmTerrainQuery : public TerrainQuery {
+class DtmTerrainQuery : public tracking::TerrainQuery {
  public:
   // With a DTM (not null).
   DtmTerrainQuery(std::shared_ptr<const terrain::Dtm> dtm, const terrain::RayOptions& options);
@@ -28,4 +28,4 @@ class DtmTerrainQuery : public TerrainQuery {
   double surface_height_m_ = 0.0;
 };
 
-}  // namespace aotrack::tracking
+}  // namespace aotrack::pipeline

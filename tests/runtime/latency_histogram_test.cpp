@@ -1,4 +1,4 @@
-#include "core/latency_histogram.h"
+#include "runtime/latency_histogram.h"
 
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <thread>
 #include <vector>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 namespace {
 
 TEST(LatencyHistogram, BucketsAreMonotoneAndCoverTheirValues) {
@@ -62,4 +62,4 @@ TEST(LatencyHistogram, EmptyAndNegative) {
 }
 
 }  // namespace
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

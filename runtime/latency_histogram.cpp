@@ -1,10 +1,10 @@
-#include "core/latency_histogram.h"
+#include "runtime/latency_histogram.h"
 
 #include <algorithm>
 #include <bit>
 #include <cmath>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 int LatencyHistogram::bucket_of(std::uint64_t v) {
   constexpr std::uint64_t kSub = 1u << kSubBits;
@@ -62,4 +62,4 @@ LatencySummary LatencyHistogram::summary() const {
   return s;
 }
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

@@ -22,7 +22,7 @@
 #include "terrain/dtm.h"
 #include "terrain/horizon.h"
 
-namespace aotrack::app {
+namespace aotrack::pipeline {
 
 class HorizonRefresher {
  public:
@@ -56,4 +56,4 @@ class HorizonRefresher {
   std::thread thread_;
 };
 
-}  // namespace aotrack::app
+}  // namespace aotrack::pipeline

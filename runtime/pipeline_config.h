@@ -1,15 +1,15 @@
 #pragma once
-// Configuration and bookkeeping types of the frame pipeline runtime (core/frame_pipeline.h).
+// Configuration and bookkeeping types of the frame pipeline runtime (runtime/frame_pipeline.h).
 
 #include <array>
 #include <atomic>
 #include <cstdint>
 #include <string>
 
-#include "core/latency_histogram.h"
+#include "runtime/latency_histogram.h"
 #include "core/time.h"
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 // What to do with a new frame when the input queue is full.
 enum class DropPolicy {
@@ -47,9 +47,9 @@ const char* fate_name(FrameFate f);
 struct FrameTicket {
   std::uint64_t seq = 0;           // order of entry into the stages, contiguous from 0
   std::uint64_t source_index = 0;  // index given by the source (frame number)
-  UtcNs capture_utc = 0;
-  UtcNs deadline_utc = 0;
-  UtcNs admitted_utc = 0;  // when it left the input queue for the stages (threaded mode)
+  core::UtcNs capture_utc = 0;
+  core::UtcNs deadline_utc = 0;
+  core::UtcNs admitted_utc = 0;  // when it left the input queue for the stages (threaded mode)
   bool degraded = false;  // differencing skipped to meet the deadline
   FrameFate fate = FrameFate::kCompleted;
   Stage late_at = Stage::kCount;  // stage that found the frame late
@@ -109,4 +109,4 @@ inline void update_max(std::atomic<std::int64_t>& m, std::int64_t v) {
   }
 }
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

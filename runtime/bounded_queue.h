@@ -8,7 +8,7 @@
 #include <atomic>
 #include <cstdint>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 template <class T>
 class BoundedQueue {
@@ -44,4 +44,4 @@ class BoundedQueue {
   std::atomic<std::int64_t> size_{0};
 };
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

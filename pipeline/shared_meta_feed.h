@@ -6,7 +6,7 @@
 
 #include "core/meta_feed.h"
 
-namespace aotrack::app {
+namespace aotrack::pipeline {
 
 class SharedMetaFeed {
  public:
@@ -34,4 +34,4 @@ class SharedMetaFeed {
   core::MetaFeed feed_;
 };
 
-}  // namespace aotrack::app
+}  // namespace aotrack::pipeline

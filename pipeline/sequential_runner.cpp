@@ -1,14 +1,14 @@
-#include "eval/pipeline_runner.h"
+#include "pipeline/sequential_runner.h"
 
 #include <fstream>
 
 #include "config/sequence_loader.h"
-#include "eval/frame_chain.h"
+#include "pipeline/frame_chain.h"
 #include "tracking/track_json.h"
 
-namespace aotrack::eval {
+namespace aotrack::pipeline {
 
-// The same chain the daemon runs in its stages (eval/frame_chain.h), one step after another.
+// The same chain the daemon runs in its stages (pipeline/frame_chain.h), one step after another.
 core::Result<PipelineRunStats> run_pipeline(const std::filesystem::path& dir,
                                             const PipelineOptions& opt,
                                             const std::filesystem::path& tracks_file,
@@ -35,4 +35,4 @@ core::Result<PipelineRunStats> run_pipeline(const std::filesystem::path& dir,
   return chain.stats();
 }
 
-}  // namespace aotrack::eval
+}  // namespace aotrack::pipeline

@@ -22,12 +22,10 @@
 #include <optional>
 #include <string>
 
+#include "config/algorithm_config.h"
 #include "core/result.h"
-#include "detectors/detector_params.h"
-#include "flare/flare_config.h"
-#include "tracking/tracking_config.h"
 
-namespace aotrack::eval {
+namespace aotrack::pipeline {
 
 struct PipelineOptions {
   bool lens_flare_filter = true;
@@ -36,10 +34,9 @@ struct PipelineOptions {
   // A DTM that cannot be read: false fails the run (evaluation: the figures would mean something
   // else); true continues on the ellipsoid and says why in the terrain description (the daemon).
   bool continue_without_unreadable_dtm = false;
-  tracking::TrackingConfig tracking;
-  flare::FlareConfig flare;
-  detectors::MorphologicalParams morphological;
-  detectors::DifferencingParams differencing_params;
+  // Every algorithm's parameters (the configuration file's flare:, detectors:, fusion: and
+  // tracking: sections).
+  config::AlgorithmConfig algorithms;
   std::optional<std::int64_t> max_frames;  // stop after this many frames
 };
 
@@ -78,4 +75,4 @@ core::Result<PipelineRunStats> run_pipeline(const std::filesystem::path& sequenc
                                             const std::filesystem::path& tracks_file,
                                             const PipelineProgress& progress = {});
 
-}  // namespace aotrack::eval
+}  // namespace aotrack::pipeline

@@ -1,8 +1,8 @@
-#include "core/pipeline_config.h"
+#include "runtime/pipeline_config.h"
 
 #include <sstream>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 std::string PipelineConfig::validate() const {
   std::ostringstream e;
@@ -85,4 +85,4 @@ PipelineReport make_report(const PipelineCounters& c, std::int64_t input_depth,
   return r;
 }
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

@@ -1,7 +1,7 @@
 // The daemon's off-path horizon: the ellipsoid until the first DTM profile is in, then the DTM
 // profile, served stale while its replacement is computed, then the new one. On the real Swiss
 // DEM (skipped when ../shared/data is absent).
-#include "app/horizon_refresher.h"
+#include "pipeline/horizon_refresher.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 
 #include "core/angles.h"
 
-namespace aotrack::app {
+namespace aotrack::pipeline {
 namespace {
 
 const std::string kDem = std::string(AOTRACK_SHARED_DATA_DIR) + "/dem/switzerland_elev_1km_robinson.tif";
@@ -75,4 +75,4 @@ TEST(HorizonRefresher, ServesTheEllipsoidThenTheDtmProfileThenRefreshesWhenStale
 }
 
 }  // namespace
-}  // namespace aotrack::app
+}  // namespace aotrack::pipeline

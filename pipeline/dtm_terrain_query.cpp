@@ -1,6 +1,6 @@
-#include "tracking/dtm_terrain_query.h"
+#include "pipeline/dtm_terrain_query.h"
 
-namespace aotrack::tracking {
+namespace aotrack::pipeline {
 
 DtmTerrainQuery::DtmTerrainQuery(std::shared_ptr<const terrain::Dtm> dtm,
                                  const terrain::RayOptions& options)
@@ -18,4 +18,4 @@ std::optional<Eigen::Vector3d> DtmTerrainQuery::intersect(const core::Geodetic& 
   return hit.ground_ecef;
 }
 
-}  // namespace aotrack::tracking
+}  // namespace aotrack::pipeline

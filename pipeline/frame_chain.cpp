@@ -1,4 +1,4 @@
-#include "eval/frame_chain.h"
+#include "pipeline/frame_chain.h"
 
 #include <oneapi/tbb/enumerable_thread_specific.h>
 
@@ -17,10 +17,10 @@
 #include "flare/sun_for_frame.h"
 #include "terrain/horizon.h"
 #include "terrain/sky_mask.h"
-#include "tracking/dtm_terrain_query.h"
+#include "pipeline/dtm_terrain_query.h"
 #include "tracking/tracker.h"
 
-namespace aotrack::eval {
+namespace aotrack::pipeline {
 namespace {
 
 using SteadyClock = std::chrono::steady_clock;
@@ -102,13 +102,13 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   m.opt = opt;
   m.lens_flare_filter = opt.lens_flare_filter;
   m.differencing = opt.differencing;
-  m.tcfg = opt.tracking;
+  m.tcfg = opt.algorithms.tracking;
   m.tcfg.flare_filter.enabled = m.tcfg.flare_filter.enabled && opt.lens_flare_filter;
   if (auto e = m.tcfg.validate(); !e.empty()) return core::Error{"tracking: " + join(e)};
-  if (auto e = opt.morphological.validate(); !e.empty()) {
+  if (auto e = opt.algorithms.detectors.morphological.validate(); !e.empty()) {
     return core::Error{"morphological detector: " + join(e)};
   }
-  if (auto e = opt.differencing_params.validate(); !e.empty()) {
+  if (auto e = opt.algorithms.detectors.differencing.validate(); !e.empty()) {
     return core::Error{"differencing detector: " + join(e)};
   }
   const core::SequenceDescription& desc = seq.description;
@@ -154,13 +154,13 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   m.horizon_options.surface_height_m = ground_m;
   m.horizon.emplace(m.dtm, m.horizon_options);
   m.terrain_query =
-      m.dtm ? std::make_shared<tracking::DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
-            : std::make_shared<tracking::DtmTerrainQuery>(ground_m, terrain::RayOptions{});
+      m.dtm ? std::make_shared<DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
+            : std::make_shared<DtmTerrainQuery>(ground_m, terrain::RayOptions{});
 
-  auto flare_det = flare::FlareDetector::create(opt.flare);
+  auto flare_det = flare::FlareDetector::create(opt.algorithms.flare);
   if (!flare_det) return core::Error{"flare: " + flare_det.error().message};
-  m.morph.emplace(opt.morphological);
-  m.diff.emplace(opt.differencing_params);
+  m.morph.emplace(opt.algorithms.detectors.morphological);
+  m.diff.emplace(opt.algorithms.detectors.differencing);
   m.tracker.emplace(m.tcfg, m.terrain_query);
 
   m.lanes.resize(desc.cameras.size());
@@ -190,7 +190,7 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
     lane.masker = std::move(*masker);
     lane.flare = *flare_det;
     lane.verifier =
-        std::make_unique<flare::FlareVerifier>(opt.flare, lane.model.intrinsics().width);
+        std::make_unique<flare::FlareVerifier>(opt.algorithms.flare, lane.model.intrinsics().width);
   }
   m.st.cameras = static_cast<int>(m.lanes.size());
   return std::unique_ptr<FrameChain>(new FrameChain(std::move(impl)));
@@ -459,4 +459,4 @@ void FrameChain::set_differencing(bool on) { impl_->differencing = on; }
 
 const PipelineOptions& FrameChain::options() const { return impl_->opt; }
 
-}  // namespace aotrack::eval
+}  // namespace aotrack::pipeline

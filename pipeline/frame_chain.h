@@ -28,13 +28,13 @@
 #include "core/detection.h"
 #include "core/meta_feed.h"
 #include "core/status.h"
-#include "eval/pipeline_runner.h"
+#include "pipeline/sequential_runner.h"
 #include "flare/flare_result.h"
 #include "terrain/horizon.h"
 #include "tracking/track_report.h"
 #include "tracking/tracker_input.h"
 
-namespace aotrack::eval {
+namespace aotrack::pipeline {
 
 // Per camera, per frame set.
 struct CameraFrame {
@@ -103,7 +103,7 @@ class FrameChain {
 
   // Where prepare() takes the horizon for the frame's position from. By default a
   // terrain::HorizonCache recomputed in place when stale (deterministic: the evaluation); the
-  // daemon installs one that recomputes off the frame path (app/horizon_refresher.h). Set it
+  // daemon installs one that recomputes off the frame path (pipeline/horizon_refresher.h). Set it
   // before the first prepare().
   using HorizonSource =
       std::function<std::shared_ptr<const terrain::HorizonProfile>(const core::Geodetic&)>;
@@ -132,4 +132,4 @@ class FrameChain {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace aotrack::eval
+}  // namespace aotrack::pipeline

@@ -12,7 +12,7 @@
 // input_queue_capacity, with a drop policy when it is full.
 //
 // Deadlines: every stage checks the frame's deadline (capture time + deadline_ns) on the
-// injected Clock before it runs. A late frame is marked at that stage, no later stage runs on it,
+// injected core::Clock before it runs. A late frame is marked at that stage, no later stage runs on it,
 // and it is dropped at one point, the sink, where it is counted (dropped_late) and handed to
 // the sink callback with fate kLate. Before dropping, the runtime degrades: with less than
 // degrade_slack_ns left when a frame reaches the detectors, differencing is skipped. A frame
@@ -34,11 +34,11 @@
 #include <tuple>
 #include <utility>
 
-#include "core/bounded_queue.h"
+#include "runtime/bounded_queue.h"
 #include "core/clock.h"
-#include "core/pipeline_config.h"
+#include "runtime/pipeline_config.h"
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 template <class Payload>
 struct PipelineFrame {
@@ -77,7 +77,7 @@ class FramePipeline {
 
   // Precondition: config.validate() is empty and every stage callable is set (programmer
   // errors: they throw std::invalid_argument).
-  FramePipeline(const PipelineConfig& config, PipelineStages<Payload> stages, const Clock& clock)
+  FramePipeline(const PipelineConfig& config, PipelineStages<Payload> stages, const core::Clock& clock)
       : cfg_(config),
         stages_(std::move(stages)),
         clock_(clock),
@@ -97,7 +97,7 @@ class FramePipeline {
   // Offers a frame. Returns false when the frame itself was dropped at the input (policy
   // kDropNewest with a full queue). With kDropOldest the oldest waiting frame is dropped instead
   // and this returns true.
-  bool submit(Payload data, UtcNs capture_utc, std::uint64_t source_index) {
+  bool submit(Payload data, core::UtcNs capture_utc, std::uint64_t source_index) {
     counters_.submitted.fetch_add(1, std::memory_order_relaxed);
     auto f = std::make_shared<Frame>();
     f->ticket.source_index = source_index;
@@ -163,7 +163,7 @@ class FramePipeline {
   // for the concurrent detectors).
   template <class Fn>
   bool run_stage(Stage s, Frame& f, bool& late_flag, Fn&& fn) {
-    const UtcNs t0 = clock_.now();
+    const core::UtcNs t0 = clock_.now();
     if (t0 > f.ticket.deadline_utc) {
       late_flag = true;
       sc(s).late.fetch_add(1, std::memory_order_relaxed);
@@ -185,7 +185,7 @@ class FramePipeline {
   // service time itself exceeds the deadline (nothing could be admitted, and the estimate would
   // never recover).
   void admit(Frame& f) {
-    const UtcNs now = clock_.now();
+    const core::UtcNs now = clock_.now();
     f.ticket.admitted_utc = now;
     const std::int64_t service = counters_.service_ema_ns.load(std::memory_order_relaxed);
     if (service > 0 && service < cfg_.deadline_ns && f.ticket.deadline_utc - now < service) {
@@ -264,7 +264,7 @@ class FramePipeline {
     // The one drop point: the frame's fate is final here and counted exactly once.
     switch (f.ticket.fate) {
       case FrameFate::kCompleted: {
-        const UtcNs now = clock_.now();
+        const core::UtcNs now = clock_.now();
         counters_.completed.fetch_add(1, std::memory_order_relaxed);
         counters_.end_to_end.record(now - f.ticket.capture_utc);
         if (!cfg_.sequential) record_service(now - f.ticket.admitted_utc);
@@ -387,7 +387,7 @@ class FramePipeline {
 
   PipelineConfig cfg_;
   PipelineStages<Payload> stages_;
-  const Clock& clock_;
+  const core::Clock& clock_;
   PipelineCounters counters_;
 
   BoundedQueue<Ptr> input_;
@@ -406,4 +406,4 @@ class FramePipeline {
   std::unique_ptr<tbb::flow::function_node<Ptr, tbb::flow::continue_msg>> track_;
 };
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

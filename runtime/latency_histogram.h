@@ -6,7 +6,7 @@
 #include <atomic>
 #include <cstdint>
 
-namespace aotrack::core {
+namespace aotrack::runtime {
 
 struct LatencySummary {
   std::uint64_t count = 0;
@@ -42,4 +42,4 @@ class LatencyHistogram {
   std::atomic<std::int64_t> max_{0};
 };
 
-}  // namespace aotrack::core
+}  // namespace aotrack::runtime

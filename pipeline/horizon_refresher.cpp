@@ -1,11 +1,11 @@
-#include "app/horizon_refresher.h"
+#include "pipeline/horizon_refresher.h"
 
 #include <spdlog/spdlog.h>
 #include <sys/resource.h>
 #include <sys/syscall.h>
 #include <unistd.h>
 
-namespace aotrack::app {
+namespace aotrack::pipeline {
 
 HorizonRefresher::HorizonRefresher(std::shared_ptr<const terrain::Dtm> dtm,
                                    terrain::HorizonOptions options,
@@ -84,4 +84,4 @@ void HorizonRefresher::loop() {
   }
 }
 
-}  // namespace aotrack::app
+}  // namespace aotrack::pipeline

@@ -1,0 +1,20 @@
+#include "runtime/pacer.h"
+
+#include <cerrno>
+#include <ctime>
+
+namespace aotrack::runtime {
+
+void RealSleeper::sleep_until(core::UtcNs wall) {
+  timespec ts{};
+  ts.tv_sec = static_cast<time_t>(wall / core::kNsPerSecond);
+  ts.tv_nsec = static_cast<long>(wall % core::kNsPerSecond);
+  if (ts.tv_nsec < 0) {
+    ts.tv_nsec += core::kNsPerSecond;
+    --ts.tv_sec;
+  }
+  while (clock_nanosleep(CLOCK_REALTIME, TIMER_ABSTIME, &ts, nullptr) == EINTR) {
+  }
+}
+
+}  // namespace aotrack::runtime

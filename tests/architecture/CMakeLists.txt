@@ -1,0 +1,1 @@
+aotrack_add_test(architecture_include_rules_test SOURCES include_rules_test.cpp)

@@ -1,0 +1,1 @@
+aotrack_add_test(pipeline_horizon_refresher_test SOURCES horizon_refresher_test.cpp LIBS aotrack_pipeline)
