@@ -18,7 +18,7 @@ add_library(aotrack_app_commands
   config_command.cpp
 )
 target_link_libraries(aotrack_app_commands
-  PUBLIC aotrack_core aotrack_config aotrack_flare aotrack_sim aotrack_capture aotrack_terrain aotrack_eval aotrack_detectors CLI11::CLI11 nlohmann_json::nlohmann_json
+  PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_flare aotrack_sim aotrack_capture aotrack_terrain aotrack_eval aotrack_detectors CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE aotrack_warnings)
 
 # The daemon's service plumbing: metrics text, HTTP status, systemd notify.
@@ -34,6 +34,7 @@ target_link_libraries(aotrack_app_service
 # The daemon: `aotrack run`.
 add_library(aotrack_app_daemon
   run_command.cpp
+  daemon.cpp
   replay_feed.cpp
   live_feed.cpp
   live_source.cpp
@@ -41,7 +42,7 @@ add_library(aotrack_app_daemon
   track_outputs.cpp
 )
 target_link_libraries(aotrack_app_daemon
-  PUBLIC aotrack_app_service aotrack_pipeline aotrack_eval aotrack_capture aotrack_config aotrack_tracking
+  PUBLIC aotrack_app_service aotrack_pipeline aotrack_sequence aotrack_capture aotrack_config aotrack_tracking
          aotrack_flare aotrack_terrain CLI11::CLI11 spdlog::spdlog opencv_imgcodecs opencv_imgproc
   PRIVATE aotrack_warnings)
 

@@ -20,13 +20,13 @@
 #include "config/camera_yaml.h"
 #include "core/angles.h"
 #include "core/camera.h"
-#include "core/frame_image.h"
 #include "core/rotation.h"
 #include "detectors/differencing_detector.h"
 #include "detectors/horizon_estimate.h"
 #include "detectors/morphological_detector.h"
 #include "flare/flare_detector.h"
 #include "flare/sun_for_frame.h"
+#include "sequence/frame_image.h"
 #include "terrain/dtm.h"
 #include "terrain/horizon.h"
 #include "terrain/sky_mask.h"
@@ -89,12 +89,12 @@ core::Status sky_from_pose(const FrameMeta& meta, const std::string& dtm_path,
 
 int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& cmd) {
   const auto t0 = std::chrono::steady_clock::now();
-  auto frame = core::read_frame_image(o.image, core::FrameDepth::k8);
+  auto frame = sequence::read_frame_image(o.image, sequence::FrameDepth::k8);
   if (!frame) return usage_error(name, "--image: " + frame.error().message);
   const cv::Mat image = std::move(*frame);
   cv::Mat previous;
   if (!o.previous.empty()) {
-    auto prev = core::read_frame_image(o.previous, core::FrameDepth::k8);
+    auto prev = sequence::read_frame_image(o.previous, sequence::FrameDepth::k8);
     if (!prev) return usage_error(name, "--previous: " + prev.error().message);
     previous = std::move(*prev);
     if (previous.size() != image.size()) {
@@ -154,7 +154,7 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
       std::cerr << "aotrack " << name << ": flare: " << fr.error().message << '\n';
       return kExitFailure;
     }
-    fr->mask.render(flare_mask);
+    flare::render_flare_mask(fr->mask, flare_mask);
     out["flare"] = flare_result_json(*fr);
   }
 

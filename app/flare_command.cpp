@@ -13,10 +13,10 @@
 #include "app/frame_meta_options.h"
 #include "config/camera_yaml.h"
 #include "core/angles.h"
-#include "core/frame_image.h"
 #include "core/rotation.h"
 #include "flare/flare_detector.h"
 #include "flare/sun_for_frame.h"
+#include "sequence/frame_image.h"
 
 namespace aotrack::app {
 
@@ -35,7 +35,7 @@ struct FlareOptions {
 };
 
 int run_flare(const std::string& name, const FlareOptions& o, const CLI::App& cmd) {
-  auto image = core::read_frame_image(o.image, core::FrameDepth::k8);
+  auto image = sequence::read_frame_image(o.image, sequence::FrameDepth::k8);
   if (!image) return usage_error(name, "--image: " + image.error().message);
   const cv::Mat& img = *image;
 
@@ -86,7 +86,7 @@ int run_flare(const std::string& name, const FlareOptions& o, const CLI::App& cm
   }
   if (!o.mask_out.empty()) {
     cv::Mat mask;
-    result->mask.render(mask);
+    flare::render_flare_mask(result->mask, mask);
     if (!cv::imwrite(o.mask_out, mask)) {
       std::cerr << "aotrack " << name << ": --mask: cannot write " << o.mask_out << '\n';
       return kExitFailure;

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "app/command.h"
-#include "capture/sequence_check.h"
+#include "sequence/sequence_check.h"
 
 namespace aotrack::app {
 
@@ -13,7 +13,7 @@ CommandAction add_info_command(CLI::App& app) {
       "Validate and summarise a sequence: cameras, frame counts, durations, rates, gaps, "
       "meta coverage at frame time, truth present, and every problem with file and line");
   auto dir = std::make_shared<std::string>();
-  auto opt = std::make_shared<capture::CheckOptions>();
+  auto opt = std::make_shared<sequence::CheckOptions>();
   cmd->add_option("dir", *dir, "Sequence directory (holding sequence.yaml), or the sequence.yaml")
       ->required()
       ->check(CLI::ExistingPath);
@@ -24,8 +24,8 @@ CommandAction add_info_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   return [dir, opt]() {
-    const capture::SequenceCheck c = capture::check_sequence(*dir, *opt);
-    std::cout << capture::format_sequence_check(c);
+    const sequence::SequenceCheck c = sequence::check_sequence(*dir, *opt);
+    std::cout << sequence::format_sequence_check(c);
     // Exit 1 when the sequence has errors, so scripts can gate on it.
     return c.error_count() > 0 ? kExitFailure : kExitOk;
   };

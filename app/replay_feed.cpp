@@ -8,21 +8,21 @@
 
 namespace aotrack::app {
 
-FeedResult feed_replay(FeedContext& ctx, const config::LoadedSequence& seq,
-                       std::vector<capture::ReplayEvent> events, const ReplayFeedOptions& opt) {
+FeedResult feed_replay(FeedContext& ctx, const sequence::LoadedSequence& seq,
+                       std::vector<sequence::ReplayEvent> events, const ReplayFeedOptions& opt) {
   FeedResult res;
   if (events.empty()) return res;
   // Rows of the lead camera's frame table that form sets (all of them up to --max-frames).
   const std::size_t sets = ctx.chain.size();
   for (auto& e : events) {
-    if (e.kind != capture::ReplayEvent::Kind::kFrame) e.recorded_utc -= opt.meta_lead_ns;
+    if (e.kind != sequence::ReplayEvent::Kind::kFrame) e.recorded_utc -= opt.meta_lead_ns;
   }
   std::stable_sort(events.begin(), events.end(),
                    [](const auto& x, const auto& y) { return x.recorded_utc < y.recorded_utc; });
   runtime::RealSleeper sleeper;
   runtime::Pacer pacer(ctx.clock, sleeper, opt.speed);
   pacer.start(events.front().recorded_utc);
-  for (const capture::ReplayEvent& e : events) {
+  for (const sequence::ReplayEvent& e : events) {
     if (ctx.stop_requested()) {
       res.stopped_early = true;
       break;
@@ -30,15 +30,15 @@ FeedResult feed_replay(FeedContext& ctx, const config::LoadedSequence& seq,
     ctx.service_tick();
     const core::UtcNs wall = pacer.wait_until(e.recorded_utc);
     switch (e.kind) {
-      case capture::ReplayEvent::Kind::kNav:
+      case sequence::ReplayEvent::Kind::kNav:
         ctx.meta.push_nav(seq.nav[e.index]);
         break;
-      case capture::ReplayEvent::Kind::kAttitude:
+      case sequence::ReplayEvent::Kind::kAttitude:
         ctx.meta.push_attitude(seq.attitude[e.index]);
         break;
-      case capture::ReplayEvent::Kind::kFrame: {
+      case sequence::ReplayEvent::Kind::kFrame: {
         if (seq.description.cameras[e.camera].id != opt.lead_camera) break;  // joins the lead's
-        if (e.index >= sets) break;                                           // beyond the limit
+        if (e.index >= sets) break;                                          // beyond the limit
         if (opt.speed == 0) {
           while (ctx.pipeline.report().input_depth >=
                  static_cast<std::int64_t>(opt.input_queue_capacity)) {

@@ -11,13 +11,13 @@
 #include <vector>
 
 #include "app/rate_limited_log.h"
-#include "pipeline/shared_meta_feed.h"
 #include "capture/frame_source.h"
-#include "capture/replay_schedule.h"
-#include "config/sequence_loader.h"
 #include "core/clock.h"
-#include "runtime/frame_pipeline.h"
 #include "pipeline/frame_chain.h"
+#include "pipeline/shared_meta_feed.h"
+#include "runtime/frame_pipeline.h"
+#include "sequence/replay_schedule.h"
+#include "sequence/sequence_loader.h"
 
 namespace aotrack::app {
 
@@ -47,8 +47,8 @@ struct ReplayFeedOptions {
   std::int64_t meta_lead_ns = 200'000'000;
   std::string lead_camera;  // frame sets are driven by this camera's frames
 };
-FeedResult feed_replay(FeedContext& ctx, const config::LoadedSequence& seq,
-                       std::vector<capture::ReplayEvent> events, const ReplayFeedOptions& opt);
+FeedResult feed_replay(FeedContext& ctx, const sequence::LoadedSequence& seq,
+                       std::vector<sequence::ReplayEvent> events, const ReplayFeedOptions& opt);
 
 // Live: frames from `source` for the chain's first camera, which they must match in size (a
 // mismatch is counted and logged, not processed). The deadline runs from the frame's capture

@@ -8,7 +8,7 @@
 #include "app/command.h"
 #include "config/camera_yaml.h"
 #include "core/angles.h"
-#include "core/frame_image.h"
+#include "sequence/frame_image.h"
 #include "terrain/horizon.h"
 #include "terrain/sky_mask.h"
 
@@ -136,7 +136,7 @@ CommandAction add_skymask_command(CLI::App& app) {
         core::R_BN_from_euler(core::EulerZYX::from_deg(a->roll_deg, a->pitch_deg, a->yaw_deg)),
         mask);
     const double mask_ms = ms_since(t1);
-    if (auto s = core::write_frame_image(a->out, mask); !s) {
+    if (auto s = sequence::write_frame_image(a->out, mask); !s) {
       std::cerr << "aotrack skymask: --out: " << s.error().message << '\n';
       return kExitFailure;
     }

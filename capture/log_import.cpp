@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <optional>
 
-#include "config/sequence_yaml.h"
-#include "core/sequence_writer.h"
+#include "sequence/sequence_writer.h"
+#include "sequence/sequence_yaml.h"
 
 namespace aotrack::capture {
 
@@ -39,7 +39,7 @@ void set_suggested_max_gaps(ImportedMeta& meta) {
 
 core::Status write_meta_sequence(const ImportedMeta& meta, const std::filesystem::path& out_dir,
                                  const std::string& name, bool overwrite) {
-  core::SequenceDescription d;
+  sequence::SequenceDescription d;
   d.name = name;
   d.description = "imported from " + meta.source;
   // The start is the first sample of either stream.
@@ -49,25 +49,25 @@ core::Status write_meta_sequence(const ImportedMeta& meta, const std::filesystem
     start = meta.attitude.front().utc_ns;
   }
   d.start_utc = start.value_or(0);
-  core::WriterColumns cols;
+  sequence::WriterColumns cols;
   for (const auto& s : meta.nav) {
     cols.nav_velocity |= s.vel_ned_mps.has_value();
     cols.nav_fix |= s.fix.has_value();
   }
   if (!meta.nav.empty()) {
-    core::NavSourceSpec n;
+    sequence::NavSourceSpec n;
     n.altitude_reference = meta.altitude_reference;
     n.max_gap_s = meta.nav_max_gap_s;
     n.description = meta.source;
     d.nav = n;
   }
   if (!meta.attitude.empty()) {
-    core::AttitudeSourceSpec a;
+    sequence::AttitudeSourceSpec a;
     a.max_gap_s = meta.attitude_max_gap_s;
     a.description = meta.source;
     d.attitude = a;
   }
-  auto w = core::SequenceWriter::create(out_dir, d, cols, overwrite);
+  auto w = sequence::SequenceWriter::create(out_dir, d, cols, overwrite);
   if (!w) return w.error();
   for (const auto& s : meta.nav) {
     auto st = (*w)->write_nav(s);
@@ -79,7 +79,7 @@ core::Status write_meta_sequence(const ImportedMeta& meta, const std::filesystem
   }
   auto c = (*w)->close();
   if (!c) return c;
-  return config::save_sequence_yaml((*w)->written_description(), out_dir / "sequence.yaml");
+  return sequence::save_sequence_yaml((*w)->written_description(), out_dir / "sequence.yaml");
 }
 
 }  // namespace aotrack::capture

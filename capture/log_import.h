@@ -15,8 +15,8 @@
 #include "core/diagnostic.h"
 #include "core/meta_samples.h"
 #include "core/result.h"
-#include "core/sequence.h"
 #include "core/status.h"
+#include "sequence/sequence.h"
 
 namespace aotrack::capture {
 

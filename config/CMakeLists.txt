@@ -1,9 +1,7 @@
-# config: typed configuration from YAML (sequence.yaml, camera files), validated with errors naming file, line and key.
+# config: typed configuration from YAML (daemon, camera files, every algorithm's parameters), validated with errors naming file, line and key.
 add_library(aotrack_config
   yaml_reader.cpp
   camera_yaml.cpp
-  sequence_yaml.cpp
-  sequence_loader.cpp
   daemon_config.cpp
   algorithm_config.cpp
 )

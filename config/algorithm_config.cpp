@@ -65,12 +65,14 @@ class FieldReader {
       field = *b;
     } else if constexpr (std::is_same_v<T, double>) {
       auto v = scalar_number(n);
-      if (!v) return fail(yaml_error(map_.file(), n, path, "expected a number, got " + shown_scalar(n)));
+      if (!v)
+        return fail(yaml_error(map_.file(), n, path, "expected a number, got " + shown_scalar(n)));
       field = *v;
     } else if constexpr (std::is_same_v<T, int>) {
       auto v = scalar_integer(n);
       if (!v || *v < INT_MIN || *v > INT_MAX) {
-        return fail(yaml_error(map_.file(), n, path, "expected an integer, got " + shown_scalar(n)));
+        return fail(
+            yaml_error(map_.file(), n, path, "expected an integer, got " + shown_scalar(n)));
       }
       field = static_cast<int>(*v);
     } else if constexpr (std::is_enum_v<T>) {
@@ -220,13 +222,13 @@ core::Status read_algorithm_sections(const YamlMap& root, AlgorithmConfig& out) 
   if (auto s = read_section(root, "fusion", out.tracking.fusion, nodes); !s) return s;
   if (auto s = read_section(root, "tracking", out.tracking, nodes); !s) return s;
   if (auto s = located(out.flare.validate(), "flare", root, nodes); !s) return s;
-  if (auto s = located(out.detectors.morphological.validate(), "detectors.morphological", root,
-                       nodes);
+  if (auto s =
+          located(out.detectors.morphological.validate(), "detectors.morphological", root, nodes);
       !s) {
     return s;
   }
-  if (auto s = located(out.detectors.differencing.validate(), "detectors.differencing", root,
-                       nodes);
+  if (auto s =
+          located(out.detectors.differencing.validate(), "detectors.differencing", root, nodes);
       !s) {
     return s;
   }

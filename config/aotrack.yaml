@@ -59,3 +59,12 @@ status:
   port: 8078
 
 log_level: info             # tunable: trace | debug | info | warn | error
+
+# Every algorithm parameter (need a restart): flare:, detectors: {morphological:, differencing:},
+# fusion:, tracking:. Left out, each keeps its default; docs/configuration.md lists every key with
+# its default, and `aotrack config check FILE` prints the values in effect. For example:
+# detectors:
+#   morphological:
+#     close_element: {shape: line_pair, width_px: 15, height_px: 15}
+# tracking:
+#   lifecycle: {confirm_m: 5, confirm_n: 7}

@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <string>
 
+#include "core/camera_spec.h"
 #include "core/result.h"
-#include "core/sequence.h"
 #include "core/status.h"
 
 namespace aotrack::config {

@@ -12,9 +12,9 @@
 #include <vector>
 
 #include "config/algorithm_config.h"
-#include "runtime/pipeline_config.h"
+#include "core/camera_spec.h"
 #include "core/result.h"
-#include "core/sequence.h"
+#include "runtime/pipeline_config.h"
 
 namespace aotrack::config {
 
@@ -46,12 +46,12 @@ struct LiveCameraConfig {
   // auto | GREY | Y16 | YUYV | MJPG (V4L2); auto | Mono8 | Mono16 (Aravis). 16-bit -> 8 by >> 8.
   std::string pixel_format = "auto";
   double frame_rate_hz = 10.0;
-  double exposure_us = 0.0;     // 0: leave the camera's setting
+  double exposure_us = 0.0;       // 0: leave the camera's setting
   std::optional<double> gain_db;  // unset: leave the camera's setting
-  int buffers = 4;              // driver / stream buffers
-  int reconnect_ms = 1000;      // retry interval after the camera went away
-  int packet_size = 1400;       // GigE Vision stream packet size [bytes]; 0: negotiate
-  bool fake_interface = false;  // Aravis: also list the in-process Fake camera (Fake_1)
+  int buffers = 4;                // driver / stream buffers
+  int reconnect_ms = 1000;        // retry interval after the camera went away
+  int packet_size = 1400;         // GigE Vision stream packet size [bytes]; 0: negotiate
+  bool fake_interface = false;    // Aravis: also list the in-process Fake camera (Fake_1)
 };
 
 struct MetaInputConfig {

@@ -8,6 +8,10 @@
 
 namespace aotrack::core {
 
+const char* to_string(AltitudeReference r) {
+  return r == AltitudeReference::kEllipsoid ? "ellipsoid" : "msl";
+}
+
 namespace {
 
 // b - a without overflow, saturated to the int64 range.
@@ -115,19 +119,6 @@ std::string meta_flags_to_string(std::uint32_t flags) {
     }
   }
   return s;
-}
-
-MetaFeedOptions MetaFeedOptions::from(const NavSourceSpec* nav,
-                                      const AttitudeSourceSpec* attitude) {
-  MetaFeedOptions o;
-  if (nav) {
-    o.nav_max_gap_ns = static_cast<std::int64_t>(std::llround(nav->max_gap_s * 1e9));
-    o.altitude_reference = nav->altitude_reference;
-  }
-  if (attitude) {
-    o.attitude_max_gap_ns = static_cast<std::int64_t>(std::llround(attitude->max_gap_s * 1e9));
-  }
-  return o;
 }
 
 MetaFeed::MetaFeed(const MetaFeedOptions& options) : options_(options) {}

@@ -26,7 +26,6 @@
 #include <vector>
 
 #include "core/meta_samples.h"
-#include "core/sequence.h"
 #include "core/time.h"
 
 namespace aotrack::core {
@@ -52,8 +51,6 @@ struct MetaFeedOptions {
   std::int64_t attitude_max_gap_ns = kNsPerSecond;
   std::int64_t edge_tolerance_ns = 0;  // hold the first/last sample this close outside the span
   AltitudeReference altitude_reference = AltitudeReference::kEllipsoid;  // of the nav samples
-
-  static MetaFeedOptions from(const NavSourceSpec* nav, const AttitudeSourceSpec* attitude);
 };
 
 // The meta at one instant.

@@ -14,6 +14,10 @@
 
 namespace aotrack::core {
 
+// What nav altitudes are measured from: the WGS84 ellipsoid or mean sea level (the geoid).
+enum class AltitudeReference { kEllipsoid, kMsl };
+const char* to_string(AltitudeReference r);  // "ellipsoid" | "msl"
+
 // GNSS fix quality as PX4/u-blox number it: 0-1 no fix, 2 2D, 3 3D, 4 3D + SBAS/DGPS,
 // 5 RTK float, 6 RTK fixed, 8 extrapolated. Other values are kept as given.
 using FixType = int;

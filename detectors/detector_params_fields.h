@@ -3,13 +3,14 @@
 // every reader and writer of it: visit_fields(c, v) calls v(key, field) for each field in
 // declaration order (a nested struct is one field; the visitor recurses through visit_fields).
 // config/ builds the YAML sections, the effective configuration and docs/configuration.md
-// on it; this module stays free of any file format. Meanings and ranges: detectors/detector_params.h.
+// on it; this module stays free of any file format. Meanings and ranges:
+// detectors/detector_params.h.
 
 #include <array>
 #include <concepts>
 #include <span>
-#include <utility>
 #include <type_traits>
+#include <utility>
 
 #include "detectors/detector_params.h"
 
@@ -35,7 +36,7 @@ inline std::span<const std::pair<RefineMethod, const char*>> field_choices(Refin
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, StructuringElement>
+requires std::same_as<std::remove_const_t<C>, StructuringElement>
 void visit_fields(C& c, V&& v) {
   v("shape", c.shape);
   v("width_px", c.width_px);
@@ -43,7 +44,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, TileNoiseParams>
+requires std::same_as<std::remove_const_t<C>, TileNoiseParams>
 void visit_fields(C& c, V&& v) {
   v("tile_px", c.tile_px);
   v("subsample", c.subsample);
@@ -54,7 +55,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, BlobParams>
+requires std::same_as<std::remove_const_t<C>, BlobParams>
 void visit_fields(C& c, V&& v) {
   v("min_area_px", c.min_area_px);
   v("max_area_px", c.max_area_px);
@@ -66,7 +67,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, MorphologicalParams>
+requires std::same_as<std::remove_const_t<C>, MorphologicalParams>
 void visit_fields(C& c, V&& v) {
   v("close_element", c.close_element);
   v("open_element", c.open_element);
@@ -85,7 +86,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, RegistrationParams>
+requires std::same_as<std::remove_const_t<C>, RegistrationParams>
 void visit_fields(C& c, V&& v) {
   v("method", c.method);
   v("fine_width_px", c.fine_width_px);
@@ -103,7 +104,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, DifferencingParams>
+requires std::same_as<std::remove_const_t<C>, DifferencingParams>
 void visit_fields(C& c, V&& v) {
   v("registration", c.registration);
   v("tolerance_px", c.tolerance_px);

@@ -83,8 +83,8 @@ void min_max_difference(const cv::Mat& cur, const cv::Mat& prev, const cv::Mat& 
       max_min_shifted(hmax + d, hmin + d, vmax, vmin, w - d);
     }
     responses(cur.ptr<std::uint8_t>(y), p0, hmax, hmin, valid.ptr<std::uint8_t>(y), bmask, dmask,
-              absdiff.ptr<std::uint8_t>(y), bright.ptr<std::uint8_t>(y),
-              dark.ptr<std::uint8_t>(y), response.ptr<std::uint8_t>(y), w);
+              absdiff.ptr<std::uint8_t>(y), bright.ptr<std::uint8_t>(y), dark.ptr<std::uint8_t>(y),
+              response.ptr<std::uint8_t>(y), w);
   }
 }
 
@@ -116,10 +116,14 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
   // 1. Registration and warp.
   const Eigen::Matrix3d H_imu = infinite_homography(camera, R_current_previous);
   const bool masked = params_.register_outside_flares;
-  report.registration = st.registration.refine(cur, current.id, previous.image, previous.id,
-                                               masked ? current.flare_mask : cv::Mat(),
-                                               masked ? previous.flare_mask : cv::Mat(), H_imu,
-                                               camera.K(), current.sky_mask, params_.registration);
+  const RegistrationFrames frames{cur,
+                                  current.id,
+                                  previous.image,
+                                  previous.id,
+                                  masked ? current.flare_mask : cv::Mat(),
+                                  masked ? previous.flare_mask : cv::Mat(),
+                                  current.sky_mask};
+  report.registration = st.registration.refine(frames, H_imu, camera.K(), params_.registration);
   const Eigen::Matrix3d& H = report.registration.H;
   report.warp = plan_block_warp(H, size, params_.registration.max_block_error_px);
   block_warp(previous.image, cur, H, report.warp, st.warped, st.valid);
@@ -139,9 +143,8 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
     const cv::Rect rows = nonzero_rows(st.fill);
     if (!rows.empty() && !margin_kernel_.empty()) {
       const int m = params_.flare_margin_px;
-      const cv::Rect grown =
-          cv::Rect(0, rows.y - m, size.width, rows.height + 2 * m) & cv::Rect(0, 0, size.width,
-                                                                              size.height);
+      const cv::Rect grown = cv::Rect(0, rows.y - m, size.width, rows.height + 2 * m) &
+                             cv::Rect(0, 0, size.width, size.height);
       // The band holds every flare row plus the margin, so the rows outside it are zero and the
       // band can be dilated in isolation (fill_prev is free by now and serves as the copy).
       st.fill_prev.create(size, CV_8UC1);
@@ -177,9 +180,9 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
 
   // 4. Noise per tile (sky and ground apart when a sky mask is given), 5. blobs.
   const cv::Rect all(0, 0, size.width, size.height);
-  const std::array<double, 2> factors =
-      current.sky_mask.empty() ? std::array<double, 2>{1.0, 1.0}
-                               : std::array<double, 2>{params_.ground_factor, 1.0};
+  const std::array<double, 2> factors = current.sky_mask.empty()
+                                            ? std::array<double, 2>{1.0, 1.0}
+                                            : std::array<double, 2>{params_.ground_factor, 1.0};
   st.noise.estimate(st.absdiff, st.valid, current.sky_mask, all, params_.noise,
                     NoiseModel::kAbsoluteDifference, factors);
   if (params_.response_k_sigma > 0) {
@@ -205,8 +208,8 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
       continue;
     }
     if (params_.min_structure_ratio > 0) {
-      const int range = local_range(st.warped, st.valid, b.peak_x, b.peak_y,
-                                    std::max(1, params_.tolerance_px));
+      const int range =
+          local_range(st.warped, st.valid, b.peak_x, b.peak_y, std::max(1, params_.tolerance_px));
       if (d.contrast < params_.min_structure_ratio * range) {
         ++report.rejected_structure;
         continue;

@@ -205,34 +205,62 @@ bool FrameRegistration::align(int level, const RegistrationParams& p, const cv::
                               const cv::Mat& previous_flare, Eigen::Matrix3d& H,
                               RegistrationResult& r) {
   if (!far_.empty()) {
-    const Outcome o = align_once(level, p, current_flare, previous_flare, true, H, r);
+    const Outcome o = align_once({level, p, current_flare, previous_flare, true}, H, r);
     if (o != Outcome::kNoTexture) return o == Outcome::kAccepted;
   }
-  return align_once(level, p, current_flare, previous_flare, false, H, r) == Outcome::kAccepted;
+  return align_once({level, p, current_flare, previous_flare, false}, H, r) == Outcome::kAccepted;
 }
 
-FrameRegistration::Outcome FrameRegistration::align_once(int level, const RegistrationParams& p,
-                                                         const cv::Mat& current_flare,
-                                                         const cv::Mat& previous_flare,
-                                                         bool far_only, Eigen::Matrix3d& H,
-                                                         RegistrationResult& r) {
-  const cv::Mat& cur = current_.levels[static_cast<std::size_t>(level)];
-  const cv::Mat& prev = previous_.levels[static_cast<std::size_t>(level)];
-  const std::string stage = "gn" + std::to_string(level) + (far_only ? "(far)" : "");
-  auto fail = [&](Outcome o, const std::string& why) {
-    r.note += (r.note.empty() ? "" : "; ") + stage + ": " + why;
-    return o;
-  };
-  const Eigen::Matrix3d S = level_scale(level);
-  const Eigen::Matrix3d HL = S * H * S.inverse();
-  const Eigen::Matrix3d HL_inv = HL.inverse();
-  const Eigen::Matrix3d KL = S * K_;  // the camera at this level
-  const Eigen::Matrix3d KL_inv = KL.inverse();
-  const double fx = KL(0, 0);
-  const double fy = KL(1, 1);
-  const double cx = KL(0, 2);
-  const double cy = KL(1, 2);
+// The camera at one pyramid level and the level's prior warp.
+struct FrameRegistration::LevelGeometry {
+  Eigen::Matrix3d S;   // full resolution -> level pixels
+  Eigen::Matrix3d HL;  // the prior H at this level
+  Eigen::Matrix3d HL_inv;
+  Eigen::Matrix3d KL;  // the camera at this level
+  Eigen::Matrix3d KL_inv;
+  double fx, fy, cx, cy;
 
+  LevelGeometry(int level, const Eigen::Matrix3d& H, const Eigen::Matrix3d& K)
+      : S(level_scale(level)),
+        HL(S * H * S.inverse()),
+        HL_inv(HL.inverse()),
+        KL(S * K),
+        KL_inv(KL.inverse()),
+        fx(KL(0, 0)),
+        fy(KL(1, 1)),
+        cx(KL(0, 2)),
+        cy(KL(1, 2)) {}
+
+  // Pixel motion of a small camera rotation w at level pixel (x, y): J w, rows x and y.
+  Eigen::Matrix<double, 2, 3> jacobian(double x, double y) const {
+    const double u = (x - cx) / fx;
+    const double v = (y - cy) / fy;
+    Eigen::Matrix<double, 2, 3> J;
+    J << -fx * u * v, fx * (1 + u * u), -fx * v, -fy * (1 + v * v), fy * u * v, fy * u;
+    return J;
+  }
+  // The level's pixel warp of the camera rotation w (axis-angle).
+  Eigen::Matrix3d rotation_warp(const Eigen::Vector3d& w) const {
+    const double angle = w.norm();
+    const Eigen::Matrix3d R = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
+                                        : Eigen::Matrix3d::Identity();
+    return Eigen::Matrix3d(KL * R * KL_inv);
+  }
+};
+
+// What one Gauss-Newton run leaves: the warp W (current level pixel -> pre-warped previous
+// pixel), the aligned images' correlation, the standard error at the corners [level px] and
+// the rotation's covariance.
+struct FrameRegistration::Alignment {
+  Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
+  double correlation = 0.0;
+  double sigma_corner = std::numeric_limits<double>::infinity();
+  Eigen::Matrix3d rotation_cov = Eigen::Matrix3d::Zero();
+};
+
+void FrameRegistration::prepare_template(const LevelInput& in, const LevelGeometry& g) {
+  const cv::Mat& cur = current_.levels[static_cast<std::size_t>(in.level)];
+  const cv::Mat& prev = previous_.levels[static_cast<std::size_t>(in.level)];
   cur.convertTo(t_, CV_32F);
   prev.convertTo(i_, CV_32F);
   // Template pixels used: outside both flare masks (the previous one moved by HL, nearest
@@ -240,20 +268,20 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
   // far_only inside the far field.
   tmask_.create(cur.size(), CV_8UC1);
   tmask_.setTo(255);
-  if (!current_flare.empty()) {
-    pool_any(current_flare, level, cur.size(), scratch8_, pool_row_);
+  if (!in.current_flare.empty()) {
+    pool_any(in.current_flare, in.level, cur.size(), scratch8_, pool_row_);
     tmask_.setTo(0, scratch8_);
   }
-  if (!previous_flare.empty()) {
-    pool_any(previous_flare, level, prev.size(), scratch8_, pool_row_);
-    cv::warpPerspective(scratch8_, pflare_, to_cv(HL), cur.size(), cv::INTER_NEAREST,
+  if (!in.previous_flare.empty()) {
+    pool_any(in.previous_flare, in.level, prev.size(), scratch8_, pool_row_);
+    cv::warpPerspective(scratch8_, pflare_, to_cv(g.HL), cur.size(), cv::INTER_NEAREST,
                         cv::BORDER_CONSTANT, cv::Scalar(0));
     cv::dilate(pflare_, pflare_, cv::Mat());
     tmask_.setTo(0, pflare_);
   }
-  if (far_only) {
-    pool_any(far_, level, cur.size(), scratch8_, pool_row_);
-    const int band = static_cast<int>(std::ceil(p.far_band_px * S(1, 1)));
+  if (in.far_only) {
+    pool_any(far_, in.level, cur.size(), scratch8_, pool_row_);
+    const int band = static_cast<int>(std::ceil(in.params.far_band_px * g.S(1, 1)));
     if (band > 0) {
       if (far_kernel_.rows != 2 * band + 1) {
         far_kernel_ = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(1, 2 * band + 1));
@@ -269,28 +297,24 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
   tmask_.col(cur.cols - 1).setTo(0);
   cv::Sobel(t_, gx_, CV_32F, 1, 0, 3, 0.125);
   cv::Sobel(t_, gy_, CV_32F, 0, 1, 3, 0.125);
+}
 
-  // Pixel motion of a small camera rotation w at normalised (u, v): J(u, v) w, rows x and y.
-  auto jacobian = [&](double x, double y) {
-    const double u = (x - cx) / fx;
-    const double v = (y - cy) / fy;
-    Eigen::Matrix<double, 2, 3> J;
-    J << -fx * u * v, fx * (1 + u * u), -fx * v, -fy * (1 + v * v), fy * u * v, fy * u;
-    return J;
-  };
-
-  // One pass over the template: the texture test on all usable pixels, and the strongest
+bool FrameRegistration::select_points(const LevelGeometry& g, Eigen::Matrix3d& A_all,
+                                      Eigen::Matrix3d& B_all) {
+  // One pass over the template: the texture test's sums on all usable pixels, and the strongest
   // gradient of each cell kept for the iterations (sparse direct alignment).
+  const cv::Size size = t_.size();
+  const double fx = g.fx, fy = g.fy, cx = g.cx, cy = g.cy;
   const int cell = std::max(
       2,
-      static_cast<int>(std::lround(std::sqrt(static_cast<double>(cur.total()) / kTargetPoints))));
-  const int ncx = (cur.cols + cell - 1) / cell;
-  const int ncy = (cur.rows + cell - 1) / cell;
+      static_cast<int>(std::lround(std::sqrt(static_cast<double>(size.area()) / kTargetPoints))));
+  const int ncx = (size.width + cell - 1) / cell;
+  const int ncy = (size.height + cell - 1) / cell;
   best_.assign(static_cast<std::size_t>(ncx * ncy), Point{});
-  Eigen::Matrix3d A_all = Eigen::Matrix3d::Zero();
-  Eigen::Matrix3d B_all = Eigen::Matrix3d::Zero();
+  A_all = Eigen::Matrix3d::Zero();
+  B_all = Eigen::Matrix3d::Zero();
   double count = 0.0;
-  for (int y = 1; y < cur.rows - 1; ++y) {
+  for (int y = 1; y < size.height - 1; ++y) {
     const float* gxr = gx_.ptr<float>(y);
     const float* gyr = gy_.ptr<float>(y);
     const float* tr = t_.ptr<float>(y);
@@ -300,7 +324,7 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
     // estimate it well); the cell maxima on every pixel.
     const bool texture_row = (y & 1) == 0;
     const double v = (y - cy) / fy;
-    for (int x = 1; x < cur.cols - 1; ++x) {
+    for (int x = 1; x < size.width - 1; ++x) {
       if (m[x] == 0) continue;
       const float g2 = gxr[x] * gxr[x] + gyr[x] * gyr[x];
       Point& b = row_cells[x / cell];
@@ -335,11 +359,11 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
       B_all(b, a) = B_all(a, b);
     }
   }
-  if (count < 64) return fail(Outcome::kNoTexture, "too few usable pixels");
+  if (count < 64) return false;
   points_.clear();
   for (Point b : best_) {
     if (!(b.g2 > 0)) continue;
-    const Eigen::Matrix<double, 2, 3> J = jacobian(b.x, b.y);
+    const Eigen::Matrix<double, 2, 3> J = g.jacobian(b.x, b.y);
     const int xi = static_cast<int>(b.x);
     const int yi = static_cast<int>(b.y);
     const Eigen::Vector3d sd =
@@ -349,27 +373,20 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
     b.sd2 = static_cast<float>(sd(2));
     points_.push_back(b);
   }
-  if (points_.size() < 64) return fail(Outcome::kNoTexture, "too few usable pixels");
+  return points_.size() >= 64;
+}
 
-  // Iterations over the selected pixels. W: current level pixel -> pre-warped previous pixel,
-  // T(x) ~ I(HL^-1 W x).
-  auto rotation_warp = [&](const Eigen::Vector3d& w) {
-    const double angle = w.norm();
-    const Eigen::Matrix3d R = angle > 0 ? Eigen::AngleAxisd(angle, w / angle).toRotationMatrix()
-                                        : Eigen::Matrix3d::Identity();
-    return Eigen::Matrix3d(KL * R * KL_inv);
-  };
+std::optional<std::string> FrameRegistration::iterate(const LevelGeometry& g,
+                                                      const RegistrationParams& p, Alignment& a,
+                                                      RegistrationResult& r) {
+  // Iterations over the selected pixels: T(x) ~ I(HL^-1 W x).
   const int iw = i_.cols;
   const int ih = i_.rows;
   samples_.resize(points_.size());
-  Eigen::Matrix3d W = Eigen::Matrix3d::Identity();
   double cutoff = std::numeric_limits<double>::infinity();
-  double corr = 0.0;
-  double sigma_corner = std::numeric_limits<double>::infinity();
-  Eigen::Matrix3d rotation_cov = Eigen::Matrix3d::Zero();
   for (int it = 0; it < p.max_iterations; ++it) {
     ++r.iterations;
-    const Eigen::Matrix3d M = HL_inv * W;
+    const Eigen::Matrix3d M = g.HL_inv * a.W;
     // Bilinear samples of the previous level; NaN outside it.
     double n = 0, st = 0, stt = 0, si = 0, sii = 0, sti = 0;
     for (std::size_t k = 0; k < points_.size(); ++k) {
@@ -397,12 +414,12 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
       sii += static_cast<double>(v) * v;
       sti += static_cast<double>(q.t) * v;
     }
-    if (n < 64) return fail(Outcome::kNoTexture, "too few pixels inside the previous frame");
+    if (n < 64) return "too few pixels inside the previous frame";
     const double mt = st / n;
     const double mi = si / n;
     const double vt = std::max(stt / n - mt * mt, 1e-9);
     const double vi = std::max(sii / n - mi * mi, 1e-9);
-    corr = (sti / n - mt * mi) / std::sqrt(vt * vi);
+    a.correlation = (sti / n - mt * mi) / std::sqrt(vt * vi);
     const double gain = std::sqrt(vt / vi);
 
     Eigen::Matrix3d A = Eigen::Matrix3d::Zero();
@@ -421,105 +438,126 @@ FrameRegistration::Outcome FrameRegistration::align_once(int level, const Regist
       e2 += e * e;
       ne += 1;
     }
-    if (ne < 32) return fail(Outcome::kNoTexture, "too few inliers");
+    if (ne < 32) return "too few inliers";
     const Eigen::LDLT<Eigen::Matrix3d> ldlt(A);
-    if (ldlt.info() != Eigen::Success) return fail(Outcome::kNoTexture, "singular normal matrix");
+    if (ldlt.info() != Eigen::Success) return "singular normal matrix";
     const Eigen::Vector3d dw = ldlt.solve(b);
-    if (!dw.allFinite()) return fail(Outcome::kNoTexture, "singular");
+    if (!dw.allFinite()) return "singular";
     // Standard error of the displacement at the corners: residual variance through A^-1.
     const Eigen::Matrix3d C = (e2 / ne) * ldlt.solve(Eigen::Matrix3d::Identity());
-    rotation_cov = C;
-    sigma_corner = 0.0;
-    for (double x : {0.0, cur.cols - 1.0}) {
-      for (double y : {0.0, cur.rows - 1.0}) {
-        const Eigen::Matrix<double, 2, 3> J = jacobian(x, y);
+    a.rotation_cov = C;
+    a.sigma_corner = 0.0;
+    for (double x : {0.0, t_.cols - 1.0}) {
+      for (double y : {0.0, t_.rows - 1.0}) {
+        const Eigen::Matrix<double, 2, 3> J = g.jacobian(x, y);
         const Eigen::Matrix2d cov = J * C * J.transpose();
         const double lmax = 0.5 * (cov.trace() + std::sqrt(std::pow(cov(0, 0) - cov(1, 1), 2) +
                                                            4 * cov(0, 1) * cov(0, 1)));
-        sigma_corner = std::max(sigma_corner, std::sqrt(std::max(lmax, 0.0)));
+        a.sigma_corner = std::max(a.sigma_corner, std::sqrt(std::max(lmax, 0.0)));
       }
     }
-    const Eigen::Matrix3d dW = rotation_warp(dw);
-    W = W * dW.inverse();
+    const Eigen::Matrix3d dW = g.rotation_warp(dw);
+    a.W = a.W * dW.inverse();
     // Robust cut for the next iteration, with a floor: on noiseless flat regions the residual
     // scale collapses and would cut away the edges that carry the alignment.
     cutoff = p.robust_k * std::max(std::sqrt(e2 / ne), kMinResidualSigma);
-    const double step = max_displacement(dW, Eigen::Matrix3d::Identity(), cur.size());
+    const double step = max_displacement(dW, Eigen::Matrix3d::Identity(), t_.size());
     if (step < p.convergence_px) break;
   }
-  r.correlation = corr;
-  r.uncertainty_px = sigma_corner / S(0, 0);
+  return std::nullopt;
+}
 
-  // Texture: the weakest direction of A_all (all usable template pixels) against what noise
-  // alone would give. The noise's gradient energy is measured on the aligned residual
+double FrameRegistration::texture_snr(const LevelGeometry& g, const Alignment& a,
+                                      const Eigen::Matrix3d& A_all, const Eigen::Matrix3d& B_all) {
+  // The weakest direction of A_all (all usable template pixels) against what noise alone would
+  // give. The noise's gradient energy is measured on the aligned residual
   // e = gain (I_w - mean) - (T - mean), which holds both frames' noise (half of it each) with
   // the pyramid's spatial correlation; misalignment and moving objects only raise it.
-  {
-    const Eigen::Matrix3d M = HL_inv * W;
-    cv::warpPerspective(i_, iw_, to_cv(M), cur.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
-                        cv::BORDER_REPLICATE);
-    const double mt = cv::mean(t_, tmask_)[0];
-    const double mi = cv::mean(iw_, tmask_)[0];
-    cv::Scalar m_t, s_t, m_i, s_i;
-    cv::meanStdDev(t_, m_t, s_t, tmask_);
-    cv::meanStdDev(iw_, m_i, s_i, tmask_);
-    const double gain = s_i[0] > 1e-9 ? s_t[0] / s_i[0] : 1.0;
-    cv::addWeighted(iw_, gain, t_, -1.0, mt - gain * mi, iw_);  // iw_ = residual
-    cv::Sobel(iw_, lap_, CV_32F, 1, 0, 3, 0.125);
-    cv::Sobel(iw_, i_, CV_32F, 0, 1, 3, 0.125);  // i_ is free now
-    double g2 = 0.0;
-    double ng = 0.0;
-    for (int y = 2; y < cur.rows - 1; y += 2) {
-      const float* a = lap_.ptr<float>(y);
-      const float* b = i_.ptr<float>(y);
-      const std::uint8_t* m = tmask_.ptr<std::uint8_t>(y);
-      for (int x = 2; x < cur.cols - 1; x += 2) {
-        if (m[x] == 0) continue;
-        g2 += static_cast<double>(a[x]) * a[x] + static_cast<double>(b[x]) * b[x];
-        ng += 1;
-      }
+  const Eigen::Matrix3d M = g.HL_inv * a.W;
+  cv::warpPerspective(i_, iw_, to_cv(M), t_.size(), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP,
+                      cv::BORDER_REPLICATE);
+  const double mt = cv::mean(t_, tmask_)[0];
+  const double mi = cv::mean(iw_, tmask_)[0];
+  cv::Scalar m_t, s_t, m_i, s_i;
+  cv::meanStdDev(t_, m_t, s_t, tmask_);
+  cv::meanStdDev(iw_, m_i, s_i, tmask_);
+  const double gain = s_i[0] > 1e-9 ? s_t[0] / s_i[0] : 1.0;
+  cv::addWeighted(iw_, gain, t_, -1.0, mt - gain * mi, iw_);  // iw_ = residual
+  cv::Sobel(iw_, lap_, CV_32F, 1, 0, 3, 0.125);
+  cv::Sobel(iw_, i_, CV_32F, 0, 1, 3, 0.125);  // i_ is free now
+  double g2 = 0.0;
+  double ng = 0.0;
+  for (int y = 2; y < t_.rows - 1; y += 2) {
+    const float* gxr = lap_.ptr<float>(y);
+    const float* gyr = i_.ptr<float>(y);
+    const std::uint8_t* m = tmask_.ptr<std::uint8_t>(y);
+    for (int x = 2; x < t_.cols - 1; x += 2) {
+      if (m[x] == 0) continue;
+      g2 += static_cast<double>(gxr[x]) * gxr[x] + static_cast<double>(gyr[x]) * gyr[x];
+      ng += 1;
     }
-    // Per component, of one frame: a quarter of the residual's |gradient|^2.
-    const double noise_floor = std::max(g2 / std::max(ng, 1.0) / 4.0, 1e-6);
-    const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> ges(A_all, B_all);
-    r.texture = ges.info() == Eigen::Success ? ges.eigenvalues().minCoeff() / noise_floor : 0.0;
-    if (!(r.texture >= 1.0 + p.min_texture_snr)) {
-      std::ostringstream s;
-      s << "texture " << r.texture << " x noise < " << 1.0 + p.min_texture_snr;
-      return fail(Outcome::kNoTexture, s.str());
-    }
+  }
+  // Per component, of one frame: a quarter of the residual's |gradient|^2.
+  const double noise_floor = std::max(g2 / std::max(ng, 1.0) / 4.0, 1e-6);
+  const Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::Matrix3d> ges(A_all, B_all);
+  return ges.info() == Eigen::Success ? ges.eigenvalues().minCoeff() / noise_floor : 0.0;
+}
+
+FrameRegistration::Outcome FrameRegistration::align_once(const LevelInput& in, Eigen::Matrix3d& H,
+                                                         RegistrationResult& r) {
+  const RegistrationParams& p = in.params;
+  const std::string stage = "gn" + std::to_string(in.level) + (in.far_only ? "(far)" : "");
+  auto fail = [&](Outcome o, const std::string& why) {
+    r.note += (r.note.empty() ? "" : "; ") + stage + ": " + why;
+    return o;
+  };
+  const LevelGeometry g(in.level, H, K_);
+  prepare_template(in, g);
+  Eigen::Matrix3d A_all, B_all;
+  if (!select_points(g, A_all, B_all)) return fail(Outcome::kNoTexture, "too few usable pixels");
+  Alignment a;
+  if (auto why = iterate(g, p, a, r)) return fail(Outcome::kNoTexture, *why);
+  r.correlation = a.correlation;
+  r.uncertainty_px = a.sigma_corner / g.S(0, 0);
+  r.texture = texture_snr(g, a, A_all, B_all);
+  if (!(r.texture >= 1.0 + p.min_texture_snr)) {
+    std::ostringstream s;
+    s << "texture " << r.texture << " x noise < " << 1.0 + p.min_texture_snr;
+    return fail(Outcome::kNoTexture, s.str());
   }
   if (!(r.uncertainty_px <= p.max_uncertainty_px)) {
     std::ostringstream s;
     s << "uncertainty " << r.uncertainty_px << " px > " << p.max_uncertainty_px;
     return fail(Outcome::kRejected, s.str());
   }
-  if (!(corr >= p.min_correlation)) {
+  if (!(a.correlation >= p.min_correlation)) {
     std::ostringstream s;
-    s << "correlation " << corr << " < " << p.min_correlation;
+    s << "correlation " << a.correlation << " < " << p.min_correlation;
     return fail(Outcome::kRejected, s.str());
   }
-  const Eigen::Matrix3d H_new = S.inverse() * W.inverse() * S * H;
+  const Eigen::Matrix3d H_new = g.S.inverse() * a.W.inverse() * g.S * H;
   if (!accept(H_new, p, r, stage)) return Outcome::kRejected;
   H = H_new;
-  r.far_only = far_only;
+  r.far_only = in.far_only;
   r.aligned = true;
-  r.rotation_cov = 0.5 * (rotation_cov + rotation_cov.transpose());
+  r.rotation_cov = 0.5 * (a.rotation_cov + a.rotation_cov.transpose());
   return Outcome::kAccepted;
 }
 
-RegistrationResult FrameRegistration::refine(const cv::Mat& current, std::int64_t current_id,
-                                             const cv::Mat& previous, std::int64_t previous_id,
-                                             const cv::Mat& current_flare,
-                                             const cv::Mat& previous_flare,
+RegistrationResult FrameRegistration::refine(const RegistrationFrames& frames,
                                              const Eigen::Matrix3d& H_imu, const Eigen::Matrix3d& K,
-                                             const cv::Mat& current_sky,
                                              const RegistrationParams& p) {
+  const cv::Mat& current = frames.current;
+  const cv::Mat& previous = frames.previous;
+  const cv::Mat& current_flare = frames.current_flare;
+  const cv::Mat& previous_flare = frames.previous_flare;
+  const std::int64_t current_id = frames.current_id;
+  const std::int64_t previous_id = frames.previous_id;
   RegistrationResult r;
   K_ = K;
   // The far field (sky plus a band of terrain below it, where the rotation model holds) is
   // made per level from this header (no copy).
-  far_ = current_sky;
+  far_ = frames.current_sky;
   r.H_imu = H_imu;
   r.H = H_imu;
   if (p.method == RefineMethod::kNone) return r;

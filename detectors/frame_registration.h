@@ -33,6 +33,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,7 +44,7 @@ namespace aotrack::detectors {
 struct RegistrationResult {
   Eigen::Matrix3d H_imu = Eigen::Matrix3d::Identity();  // previous -> current pixels
   Eigen::Matrix3d H = Eigen::Matrix3d::Identity();      // refined
-  std::string method = "imu";  // stages accepted, e.g. "imu+phase+gn4+gn3"
+  std::string method = "imu";                           // stages accepted, e.g. "imu+phase+gn4+gn3"
   std::string note;            // why a stage was rejected; empty when none was
   double correlation = 0.0;    // of the aligned images at the last accepted level
   double correction_px = 0.0;  // largest displacement of H against H_imu (corners, centre)
@@ -51,14 +52,25 @@ struct RegistrationResult {
   double phase_response = 0.0;
   double uncertainty_px = 0.0;  // standard error at the corners, last alignment run [px]
   double texture = 0.0;         // weakest-direction gradient energy / noise's, last run
-  int iterations = 0;          // Gauss-Newton iterations, all levels
-  bool far_only = false;       // the last accepted level used the far field only
+  int iterations = 0;           // Gauss-Newton iterations, all levels
+  bool far_only = false;        // the last accepted level used the far field only
   // True when an image alignment level was accepted: H is then measured from the images, and
   // rotation_cov is the covariance of its last accepted level's small-angle rotation about the
   // camera axes (x right, y down, z forward) from the residuals through the Gauss-Newton normal
   // matrix [rad^2]. It counts the noise only (not lens distortion or parallax).
   bool aligned = false;
   Eigen::Matrix3d rotation_cov = Eigen::Matrix3d::Zero();
+};
+
+// The two frames refine() aligns (cv::Mat headers, no copies).
+struct RegistrationFrames {
+  cv::Mat current;
+  std::int64_t current_id = -1;
+  cv::Mat previous;
+  std::int64_t previous_id = -1;
+  cv::Mat current_flare;   // empty: none
+  cv::Mat previous_flare;  // empty: none
+  cv::Mat current_sky;     // empty: none
 };
 
 class FrameRegistration {
@@ -69,11 +81,8 @@ class FrameRegistration {
   // empty; with it, each level is aligned on the far field first (sky and far_band_px of
   // terrain below it: near terrain has parallax the rotation model does not hold for), and on
   // the whole frame only when the far field has too little texture.
-  RegistrationResult refine(const cv::Mat& current, std::int64_t current_id,
-                            const cv::Mat& previous, std::int64_t previous_id,
-                            const cv::Mat& current_flare, const cv::Mat& previous_flare,
-                            const Eigen::Matrix3d& H_imu, const Eigen::Matrix3d& K,
-                            const cv::Mat& current_sky, const RegistrationParams& params);
+  RegistrationResult refine(const RegistrationFrames& frames, const Eigen::Matrix3d& H_imu,
+                            const Eigen::Matrix3d& K, const RegistrationParams& params);
 
  private:
   struct Pyramid {
@@ -90,9 +99,26 @@ class FrameRegistration {
   bool align(int level, const RegistrationParams& p, const cv::Mat& current_flare,
              const cv::Mat& previous_flare, Eigen::Matrix3d& H, RegistrationResult& r);
   enum class Outcome { kAccepted, kNoTexture, kRejected };
-  Outcome align_once(int level, const RegistrationParams& p, const cv::Mat& current_flare,
-                     const cv::Mat& previous_flare, bool far_only, Eigen::Matrix3d& H,
-                     RegistrationResult& r);
+  // One Gauss-Newton alignment at a level: on the far field only, or on the whole frame.
+  struct LevelInput {
+    int level = 0;
+    const RegistrationParams& params;
+    const cv::Mat& current_flare;
+    const cv::Mat& previous_flare;
+    bool far_only = false;
+  };
+  struct LevelGeometry;
+  struct Alignment;
+  Outcome align_once(const LevelInput& in, Eigen::Matrix3d& H, RegistrationResult& r);
+  // Its steps: the template and its usable pixels (t_, i_, tmask_, gradients); the pixels
+  // aligned on and the texture test's sums (false: too few usable pixels); the iterations
+  // (the reason when they fail); the texture's signal-to-noise ratio after them.
+  void prepare_template(const LevelInput& in, const LevelGeometry& g);
+  bool select_points(const LevelGeometry& g, Eigen::Matrix3d& A_all, Eigen::Matrix3d& B_all);
+  std::optional<std::string> iterate(const LevelGeometry& g, const RegistrationParams& p,
+                                     Alignment& a, RegistrationResult& r);
+  double texture_snr(const LevelGeometry& g, const Alignment& a, const Eigen::Matrix3d& A_all,
+                     const Eigen::Matrix3d& B_all);
   bool accept(const Eigen::Matrix3d& H_new, const RegistrationParams& p, RegistrationResult& r,
               const std::string& stage);
 
@@ -102,9 +128,9 @@ class FrameRegistration {
   cv::Mat far_;  // the current call's sky mask (a header, not a copy), or empty
   cv::Mat far_kernel_;
   // Level buffers.
-  cv::Mat t_;        // template (current level), CV_32F
-  cv::Mat i_;        // previous level, CV_32F
-  cv::Mat iw_;       // previous level warped, CV_32F
+  cv::Mat t_;   // template (current level), CV_32F
+  cv::Mat i_;   // previous level, CV_32F
+  cv::Mat iw_;  // previous level warped, CV_32F
   cv::Mat gx_;
   cv::Mat gy_;
   cv::Mat lap_;
@@ -116,8 +142,8 @@ class FrameRegistration {
   std::vector<Point> points_;
   std::vector<float> samples_;
   std::vector<std::uint8_t> pool_row_;
-  cv::Mat tmask_;    // CV_8U: template pixels outside the flare masks
-  cv::Mat use_;      // CV_8U: and with their source inside the previous level
+  cv::Mat tmask_;  // CV_8U: template pixels outside the flare masks
+  cv::Mat use_;    // CV_8U: and with their source inside the previous level
   cv::Mat pflare_;
   cv::Mat scratch8_;
   cv::Mat window_;

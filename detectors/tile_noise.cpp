@@ -62,83 +62,92 @@ void TileNoiseMap::estimate(const cv::Mat& stat, const cv::Mat& valid, const cv:
   hist_.resize(static_cast<std::size_t>(2 * n_tiles));
   stats_.assign(static_cast<std::size_t>(2 * n_tiles), TileStats{});
   if (n_tiles == 0) return;
+  // Histograms and per-tile statistics, then what the tiles without enough samples borrow.
+  oneapi::tbb::parallel_for(0, n_tiles, [&](int t) {
+    estimate_tile(t, stat, valid, class_mask, p, model, class_factor);
+  });
+  borrow_thresholds(p, class_factor);
+}
+
+void TileNoiseMap::estimate_tile(int t, const cv::Mat& stat, const cv::Mat& valid,
+                                 const cv::Mat& class_mask, const TileNoiseParams& p,
+                                 NoiseModel model, std::array<double, 2> class_factor) {
   const int step = p.subsample;
   const bool has_valid = !valid.empty();
   const bool has_class = !class_mask.empty();
-
-  // Histograms and per-tile statistics.
-  oneapi::tbb::parallel_for(0, n_tiles, [&](int t) {
-    auto& h0 = hist_[static_cast<std::size_t>(2 * t)];
-    auto& h1 = hist_[static_cast<std::size_t>(2 * t + 1)];
-    h0.fill(0);
-    h1.fill(0);
-    // Without a class mask: two histograms for alternate samples (a response is mostly a few
-    // small values, and one histogram would serialise on the same counters), branch-free.
-    std::array<std::uint32_t, 256> h0b{};
-    const cv::Rect r = tile_rect(t);
-    for (int y = r.y + step / 2; y < r.y + r.height; y += step) {
-      const std::uint8_t* s = stat.ptr<std::uint8_t>(y);
-      const std::uint8_t* m = has_valid ? valid.ptr<std::uint8_t>(y) : nullptr;
-      const std::uint8_t* c = has_class ? class_mask.ptr<std::uint8_t>(y) : nullptr;
-      const int x0 = r.x + step / 2;
-      const int x1 = r.x + r.width;
-      if (c == nullptr) {
-        int x = x0;
-        if (m == nullptr) {
-          for (; x + step < x1; x += 2 * step) {
-            ++h0[s[x]];
-            ++h0b[s[x + step]];
-          }
-          if (x < x1) ++h0[s[x]];
+  auto& h0 = hist_[static_cast<std::size_t>(2 * t)];
+  auto& h1 = hist_[static_cast<std::size_t>(2 * t + 1)];
+  h0.fill(0);
+  h1.fill(0);
+  // Without a class mask: two histograms for alternate samples (a response is mostly a few
+  // small values, and one histogram would serialise on the same counters), branch-free.
+  std::array<std::uint32_t, 256> h0b{};
+  const cv::Rect r = tile_rect(t);
+  for (int y = r.y + step / 2; y < r.y + r.height; y += step) {
+    const std::uint8_t* s = stat.ptr<std::uint8_t>(y);
+    const std::uint8_t* m = has_valid ? valid.ptr<std::uint8_t>(y) : nullptr;
+    const std::uint8_t* c = has_class ? class_mask.ptr<std::uint8_t>(y) : nullptr;
+    const int x0 = r.x + step / 2;
+    const int x1 = r.x + r.width;
+    if (c == nullptr) {
+      int x = x0;
+      if (m == nullptr) {
+        for (; x + step < x1; x += 2 * step) {
+          ++h0[s[x]];
+          ++h0b[s[x + step]];
+        }
+        if (x < x1) ++h0[s[x]];
+      } else {
+        for (; x + step < x1; x += 2 * step) {
+          h0[s[x]] += static_cast<std::uint32_t>(m[x] != 0);
+          h0b[s[x + step]] += static_cast<std::uint32_t>(m[x + step] != 0);
+        }
+        if (x < x1) h0[s[x]] += static_cast<std::uint32_t>(m[x] != 0);
+      }
+    } else {
+      for (int x = x0; x < x1; x += step) {
+        if (m != nullptr && m[x] == 0) continue;
+        if (c != nullptr && c[x] != 0) {
+          ++h1[s[x]];
         } else {
-          for (; x + step < x1; x += 2 * step) {
-            h0[s[x]] += static_cast<std::uint32_t>(m[x] != 0);
-            h0b[s[x + step]] += static_cast<std::uint32_t>(m[x + step] != 0);
-          }
-          if (x < x1) h0[s[x]] += static_cast<std::uint32_t>(m[x] != 0);
-        }
-      } else {
-        for (int x = x0; x < x1; x += step) {
-          if (m != nullptr && m[x] == 0) continue;
-          if (c != nullptr && c[x] != 0) {
-            ++h1[s[x]];
-          } else {
-            ++h0[s[x]];
-          }
+          ++h0[s[x]];
         }
       }
     }
-    for (std::size_t v = 0; v < 256; ++v) h0[v] += h0b[v];
-    const int possible = sampled(r.height, step) * sampled(r.width, step);
-    for (int cls = 0; cls < 2; ++cls) {
-      const auto& h = cls == 0 ? h0 : h1;
-      std::uint64_t total = 0;
-      for (std::uint32_t v : h) total += v;
-      TileStats& st = stats_[static_cast<std::size_t>(2 * t + cls)];
-      st.samples = static_cast<int>(total);
-      if (total == 0 || static_cast<double>(total) < p.min_valid_fraction * possible) {
-        st.borrowed = true;
-        continue;
-      }
-      double median = histogram_quantile(h, total, 0.5);
-      double sigma = 0.0;
-      double thr = 0.0;
-      if (model == NoiseModel::kUpperTail) {
-        sigma = std::max(p.min_sigma_dn, histogram_quantile(h, total, 0.8413) - median);
-        thr = median + p.k_sigma * sigma;
-      } else {
-        sigma = std::max(p.min_sigma_dn, median / 0.6745);
-        median = 0.0;
-        thr = p.k_sigma * sigma;
-      }
-      thr = std::max(p.min_threshold_dn, thr) * class_factor[static_cast<std::size_t>(cls)];
-      st.median = static_cast<float>(median);
-      st.sigma = static_cast<float>(sigma);
-      st.threshold = static_cast<float>(thr);
+  }
+  for (std::size_t v = 0; v < 256; ++v) h0[v] += h0b[v];
+  const int possible = sampled(r.height, step) * sampled(r.width, step);
+  for (int cls = 0; cls < 2; ++cls) {
+    const auto& h = cls == 0 ? h0 : h1;
+    std::uint64_t total = 0;
+    for (std::uint32_t v : h) total += v;
+    TileStats& st = stats_[static_cast<std::size_t>(2 * t + cls)];
+    st.samples = static_cast<int>(total);
+    if (total == 0 || static_cast<double>(total) < p.min_valid_fraction * possible) {
+      st.borrowed = true;
+      continue;
     }
-  });
+    double median = histogram_quantile(h, total, 0.5);
+    double sigma = 0.0;
+    double thr = 0.0;
+    if (model == NoiseModel::kUpperTail) {
+      sigma = std::max(p.min_sigma_dn, histogram_quantile(h, total, 0.8413) - median);
+      thr = median + p.k_sigma * sigma;
+    } else {
+      sigma = std::max(p.min_sigma_dn, median / 0.6745);
+      median = 0.0;
+      thr = p.k_sigma * sigma;
+    }
+    thr = std::max(p.min_threshold_dn, thr) * class_factor[static_cast<std::size_t>(cls)];
+    st.median = static_cast<float>(median);
+    st.sigma = static_cast<float>(sigma);
+    st.threshold = static_cast<float>(thr);
+  }
+}
 
-  // Borrowing for tile classes without enough samples: neighbours, frame, other class, floor.
+void TileNoiseMap::borrow_thresholds(const TileNoiseParams& p, std::array<double, 2> class_factor) {
+  const int n_tiles = tiles_x_ * tiles_y_;
+  // Tile classes without enough samples borrow: neighbours, frame, other class, floor.
   auto median_of = [](std::vector<float>& v) {
     std::nth_element(v.begin(), v.begin() + static_cast<long>(v.size() / 2), v.end());
     return v[v.size() / 2];

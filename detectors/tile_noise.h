@@ -66,6 +66,12 @@ class TileNoiseMap {
   int raise_thresholds(const TileNoiseMap& other);
 
  private:
+  // estimate()'s steps: one tile's histograms and statistics; the borrowing for tile classes
+  // without enough samples (neighbours, frame, other class, floor).
+  void estimate_tile(int t, const cv::Mat& stat, const cv::Mat& valid, const cv::Mat& class_mask,
+                     const TileNoiseParams& p, NoiseModel model,
+                     std::array<double, 2> class_factor);
+  void borrow_thresholds(const TileNoiseParams& p, std::array<double, 2> class_factor);
   cv::Rect region_;
   int tile_ = 128;
   int tiles_x_ = 0;

@@ -5,11 +5,12 @@ add_library(aotrack_eval
   eval_report.cpp
   suite_plots.cpp
   suite.cpp
+  flare_sequences.cpp
   flare_evaluation.cpp
   flare_plots.cpp
   detection_evaluation.cpp
 )
 target_link_libraries(aotrack_eval
-  PUBLIC aotrack_core aotrack_config aotrack_pipeline aotrack_tracking nlohmann_json::nlohmann_json opencv_core
+  PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_pipeline aotrack_tracking nlohmann_json::nlohmann_json opencv_core
   PRIVATE aotrack_capture aotrack_detectors aotrack_flare aotrack_terrain aotrack_sim
           opencv_imgproc opencv_imgcodecs aotrack_warnings)

@@ -5,9 +5,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "config/sequence_loader.h"
-#include "pipeline/frame_chain.h"
 #include "eval/sequence_truth.h"
+#include "pipeline/frame_chain.h"
+#include "sequence/sequence_loader.h"
 
 namespace aotrack::eval {
 
@@ -33,14 +33,14 @@ bool near(const core::Detection& d, const Eigen::Vector2d& p, double radius) {
 // Scores one camera frame's detections against its truth rows and ghosts.
 void score_camera_frame(const std::vector<core::Detection>& morph,
                         const std::vector<core::Detection>& diff,
-                        const std::vector<const core::VisibilityTruthRow*>& truth,
-                        const std::vector<const core::FlareGhostTruthRow*>& ghosts,
+                        const std::vector<const sequence::VisibilityTruthRow*>& truth,
+                        const std::vector<const sequence::FlareGhostTruthRow*>& ghosts,
                         const DetectionEvalOptions& opt, DetectionEvalReport& rep) {
-  std::vector<const core::VisibilityTruthRow*> visible;
+  std::vector<const sequence::VisibilityTruthRow*> visible;
   for (const auto* v : truth) {
     if (v->in_view && !v->occluded.value_or(false)) visible.push_back(v);
   }
-  auto match_radius = [&](const core::VisibilityTruthRow& v) {
+  auto match_radius = [&](const sequence::VisibilityTruthRow& v) {
     return opt.match_px + 0.5 * v.wingspan_px.value_or(0.0);
   };
   auto matches_any = [&](const core::Detection& d) {
@@ -90,7 +90,7 @@ core::Result<DetectionEvalReport> evaluate_detections(const std::filesystem::pat
     return core::Error{(dir / "truth").string() +
                        ": no visibility truth (visibility.csv): cannot score detections"};
   }
-  auto seq = config::load_sequence(dir);
+  auto seq = sequence::load_sequence(dir);
   if (!seq) return seq.error();
   auto chain_r = pipeline::FrameChain::create(*seq, opt.pipeline);
   if (!chain_r) return chain_r.error();

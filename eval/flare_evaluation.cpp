@@ -12,15 +12,16 @@
 #include <optional>
 #include <sstream>
 
-#include "capture/frame_reader.h"
-#include "config/sequence_loader.h"
 #include "core/angles.h"
 #include "core/rotation.h"
-#include "core/sequence_csv.h"
 #include "eval/flare_plots.h"
+#include "eval/flare_sequences.h"
 #include "flare/flare_detector.h"
 #include "flare/flare_verifier.h"
 #include "flare/sun_for_frame.h"
+#include "sequence/frame_reader.h"
+#include "sequence/sequence_csv.h"
+#include "sequence/sequence_loader.h"
 
 namespace aotrack::eval {
 
@@ -30,14 +31,6 @@ namespace {
 
 constexpr double kKmPerDegLat = 111.195;  // mean meridian degree [km]
 constexpr double kReferenceWindowPx = 120.0;
-
-struct LoadedFlareSequence {
-  config::LoadedSequence seq;
-  std::string name;
-  std::vector<core::FlareTruthRow> flare;
-  std::multimap<std::pair<std::string, std::int64_t>, core::FlareGhostTruthRow> ghosts;
-  std::multimap<std::pair<std::string, std::int64_t>, core::VisibilityTruthRow> visibility;
-};
 
 struct FrameRef {
   std::size_t seq = 0;
@@ -57,79 +50,6 @@ struct SunInputs {
 flare::SunInCamera predict(const SunInputs& in, const core::CameraModel& cam) {
   return flare::sun_for_frame(in.t, in.obs, core::R_BN_from_euler(in.attitude), cam);
 }
-
-core::Result<LoadedFlareSequence> load_flare_sequence(const fs::path& dir) {
-  auto seq = config::load_sequence(dir);
-  if (!seq) return core::Error{dir.string() + ": " + seq.error().message};
-  LoadedFlareSequence out;
-  out.seq = std::move(seq).value();
-  out.name = out.seq.description.name.empty() ? dir.filename().string() : out.seq.description.name;
-  const core::TruthSpec std_paths = core::standard_truth_paths();
-  const core::TruthSpec& t = out.seq.description.truth;
-  const fs::path flare_path = out.seq.resolve(t.flare.empty() ? std_paths.flare : t.flare);
-  if (!fs::exists(flare_path)) {
-    return core::Error{dir.string() + ": no flare truth (" + flare_path.string() + ")"};
-  }
-  auto flare = core::read_flare_truth_csv(flare_path);
-  if (!flare) return core::Error{flare.error().message};
-  out.flare = std::move(flare->rows);
-  const fs::path ghost_path =
-      out.seq.resolve(t.flare_ghosts.empty() ? std_paths.flare_ghosts : t.flare_ghosts);
-  if (fs::exists(ghost_path)) {
-    auto g = core::read_flare_ghosts_truth_csv(ghost_path);
-    if (!g) return core::Error{g.error().message};
-    for (auto& row : g->rows) out.ghosts.emplace(std::make_pair(row.camera, row.frame_index), row);
-  }
-  const fs::path vis_path =
-      out.seq.resolve(t.visibility.empty() ? std_paths.visibility : t.visibility);
-  if (fs::exists(vis_path)) {
-    auto v = core::read_visibility_truth_csv(vis_path);
-    if (!v) return core::Error{v.error().message};
-    for (auto& row : v->rows) {
-      out.visibility.emplace(std::make_pair(row.camera, row.frame_index), row);
-    }
-  }
-  return out;
-}
-
-// Frame readers by (sequence, camera), opened on first use, with the row of each frame index.
-class Frames {
- public:
-  explicit Frames(const std::vector<LoadedFlareSequence>& seqs) : seqs_(seqs) {}
-  core::Result<cv::Mat> read(std::size_t seq, const std::string& camera, std::int64_t index) {
-    auto key = std::make_pair(seq, camera);
-    auto it = readers_.find(key);
-    if (it == readers_.end()) {
-      const auto& s = seqs_[seq].seq;
-      const core::CameraSpec* spec = s.description.find_camera(camera);
-      if (spec == nullptr) return core::Error{seqs_[seq].name + ": no camera " + camera};
-      auto ts = s.timestamps.find(camera);
-      if (ts == s.timestamps.end())
-        return core::Error{seqs_[seq].name + ": no frames of " + camera};
-      auto r = capture::FrameReader::open(s.dir, *spec, ts->second, core::FrameDepth::k8);
-      if (!r) return core::Error{seqs_[seq].name + ": " + r.error().message};
-      Entry e;
-      e.reader = std::move(r).value();
-      for (std::size_t row = 0; row < ts->second.size(); ++row)
-        e.rows[ts->second[row].frame_index] = row;
-      it = readers_.emplace(key, std::move(e)).first;
-    }
-    auto row = it->second.rows.find(index);
-    if (row == it->second.rows.end()) {
-      return core::Error{seqs_[seq].name + ": frame " + std::to_string(index) + " of " + camera +
-                         " not in its frame table"};
-    }
-    return it->second.reader->read(row->second);
-  }
-
- private:
-  struct Entry {
-    std::unique_ptr<capture::FrameReader> reader;
-    std::map<std::int64_t, std::size_t> rows;
-  };
-  const std::vector<LoadedFlareSequence>& seqs_;
-  std::map<std::pair<std::size_t, std::string>, Entry> readers_;
-};
 
 // CPU time of the calling thread [ms]: the stage's cost without the time other processes on a
 // shared machine take from it (the evaluation runs OpenCV on one thread, see the command).
@@ -454,10 +374,10 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
             if (covering == 0) continue;
             ++res.intruder_declared_flare;
             res.intruder_declared_off_ghost += off_ghost > 0 ? 1 : 0;
-            res.intruder_hits.push_back(ls.name + " frame " + std::to_string(row.frame_index) +
-                                        " intruder " + vr.intruder_id + ": " +
-                                        (off_ghost > 0 ? "declared a flare"
-                                                       : "under the mask of a true ghost"));
+            res.intruder_hits.push_back(
+                ls.name + " frame " + std::to_string(row.frame_index) + " intruder " +
+                vr.intruder_id + ": " +
+                (off_ghost > 0 ? "declared a flare" : "under the mask of a true ghost"));
           }
         }
         say("sequential pass: " + ls.name + " / " + cam_spec.id);
@@ -543,13 +463,13 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
   }
   md << "| image-based cost <= 5x sun-based (median ms) | " << fmt(ratio, 1) << "x | "
      << (ratio <= 5.0 ? "yes" : "no") << " |\n";
-  md << "| no intruder inside the window declared a flare | "
-     << res.intruder_declared_off_ghost << " of " << res.intruder_in_window_frames << " | "
+  md << "| no intruder inside the window declared a flare | " << res.intruder_declared_off_ghost
+     << " of " << res.intruder_in_window_frames << " | "
      << (res.intruder_declared_off_ghost == 0 ? "yes" : "no") << " |\n";
   md << "| ... nor under the mask of a flare on a true ghost (masked, not declared) | "
      << res.intruder_declared_flare - res.intruder_declared_off_ghost << " of "
-     << res.intruder_in_window_frames << " | "
-     << (res.intruder_declared_flare == 0 ? "yes" : "no") << " |\n";
+     << res.intruder_in_window_frames << " | " << (res.intruder_declared_flare == 0 ? "yes" : "no")
+     << " |\n";
   res.markdown = md.str();
 
   nlohmann::json j;

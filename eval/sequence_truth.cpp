@@ -4,8 +4,8 @@
 #include <cmath>
 #include <set>
 
-#include "config/sequence_loader.h"
-#include "core/sequence_csv.h"
+#include "sequence/sequence_csv.h"
+#include "sequence/sequence_loader.h"
 
 namespace aotrack::eval {
 namespace {
@@ -71,9 +71,9 @@ core::Result<SequenceTruth> SequenceTruth::from(TruthInput input) {
 }
 
 core::Result<SequenceTruth> SequenceTruth::load(const std::filesystem::path& dir) {
-  auto seq = config::load_sequence(dir);
+  auto seq = sequence::load_sequence(dir);
   if (!seq) return seq.error();
-  const core::SequenceDescription& d = seq->description;
+  const sequence::SequenceDescription& d = seq->description;
   TruthInput in;
   in.name = d.name.empty() ? dir.filename().string() : d.name;
   if (d.cameras.empty()) return core::Error{dir.string() + ": the sequence has no camera"};
@@ -86,19 +86,19 @@ core::Result<SequenceTruth> SequenceTruth::load(const std::filesystem::path& dir
   if (d.truth.ownship.empty() || d.truth.intruders.empty()) {
     return core::Error{dir.string() + ": sequence.yaml lists no truth ownship/intruders file"};
   }
-  auto own = core::read_ownship_truth_csv(seq->resolve(d.truth.ownship));
+  auto own = sequence::read_ownship_truth_csv(seq->resolve(d.truth.ownship));
   if (!own) return own.error();
   in.ownship = std::move(own->rows);
-  auto intr = core::read_intruders_truth_csv(seq->resolve(d.truth.intruders));
+  auto intr = sequence::read_intruders_truth_csv(seq->resolve(d.truth.intruders));
   if (!intr) return intr.error();
   in.intruders = std::move(intr->rows);
   if (!d.truth.visibility.empty()) {
-    auto vis = core::read_visibility_truth_csv(seq->resolve(d.truth.visibility));
+    auto vis = sequence::read_visibility_truth_csv(seq->resolve(d.truth.visibility));
     if (!vis) return vis.error();
     in.visibility = std::move(vis->rows);
   }
   if (!d.truth.flare_ghosts.empty()) {
-    auto gh = core::read_flare_ghosts_truth_csv(seq->resolve(d.truth.flare_ghosts));
+    auto gh = sequence::read_flare_ghosts_truth_csv(seq->resolve(d.truth.flare_ghosts));
     if (!gh) return gh.error();
     in.flare_ghosts = std::move(gh->rows);
   }
@@ -111,7 +111,7 @@ double SequenceTruth::duration_s() const {
 }
 
 std::optional<core::Geodetic> SequenceTruth::ownship_at(core::UtcNs t) const {
-  return interpolate(in_.ownship, t, [](const core::OwnshipTruthRow& r) {
+  return interpolate(in_.ownship, t, [](const sequence::OwnshipTruthRow& r) {
     return std::make_pair(r.utc_ns, r.position);
   });
 }
@@ -120,7 +120,7 @@ std::optional<RelativeTruth> SequenceTruth::relative(const std::string& id, core
   const auto it = by_id_.find(id);
   if (it == by_id_.end()) return std::nullopt;
   const auto own = ownship_at(t);
-  const auto other = interpolate(it->second, t, [](const core::IntruderTruthRow* r) {
+  const auto other = interpolate(it->second, t, [](const sequence::IntruderTruthRow* r) {
     return std::make_pair(r->utc_ns, r->position);
   });
   if (!own || !other) return std::nullopt;
@@ -162,16 +162,16 @@ bool SequenceTruth::in_view(std::int64_t frame_index, const std::string& id) con
   return it != in_view_.end() && it->second;
 }
 
-std::vector<const core::FlareGhostTruthRow*> SequenceTruth::ghosts(
+std::vector<const sequence::FlareGhostTruthRow*> SequenceTruth::ghosts(
     std::int64_t frame_index, const std::string& camera) const {
   const auto it = ghosts_.find({frame_index, camera});
-  return it == ghosts_.end() ? std::vector<const core::FlareGhostTruthRow*>{} : it->second;
+  return it == ghosts_.end() ? std::vector<const sequence::FlareGhostTruthRow*>{} : it->second;
 }
 
-std::vector<const core::VisibilityTruthRow*> SequenceTruth::visibility(
+std::vector<const sequence::VisibilityTruthRow*> SequenceTruth::visibility(
     std::int64_t frame_index, const std::string& camera) const {
   const auto it = visibility_.find({frame_index, camera});
-  return it == visibility_.end() ? std::vector<const core::VisibilityTruthRow*>{} : it->second;
+  return it == visibility_.end() ? std::vector<const sequence::VisibilityTruthRow*>{} : it->second;
 }
 
 double SequenceTruth::ifov_rad(const std::string& camera) const {

@@ -17,7 +17,7 @@
 #include "core/geodesy.h"
 #include "core/result.h"
 #include "core/time.h"
-#include "core/truth_rows.h"
+#include "sequence/truth_rows.h"
 
 namespace aotrack::eval {
 
@@ -45,11 +45,11 @@ struct Cpa {
 struct TruthInput {
   std::string name;
   std::vector<EvalFrame> frames;
-  std::vector<core::OwnshipTruthRow> ownship;
-  std::vector<core::IntruderTruthRow> intruders;
-  std::vector<core::VisibilityTruthRow> visibility;    // may be empty
-  std::vector<core::FlareGhostTruthRow> flare_ghosts;  // may be empty
-  std::map<std::string, double> ifov_rad;              // per camera: 1 / fx [rad/px]
+  std::vector<sequence::OwnshipTruthRow> ownship;
+  std::vector<sequence::IntruderTruthRow> intruders;
+  std::vector<sequence::VisibilityTruthRow> visibility;    // may be empty
+  std::vector<sequence::FlareGhostTruthRow> flare_ghosts;  // may be empty
+  std::map<std::string, double> ifov_rad;                  // per camera: 1 / fx [rad/px]
 };
 
 class SequenceTruth {
@@ -82,11 +82,11 @@ class SequenceTruth {
   // In front of some camera, inside its image and not occluded, in this frame.
   bool in_view(std::int64_t frame_index, const std::string& id) const;
   // The intruders' truth rows of one camera in a frame (empty when none or no visibility truth).
-  std::vector<const core::VisibilityTruthRow*> visibility(std::int64_t frame_index,
-                                                          const std::string& camera) const;
+  std::vector<const sequence::VisibilityTruthRow*> visibility(std::int64_t frame_index,
+                                                              const std::string& camera) const;
   // The cameras' ghosts in a frame (empty when none or no flare truth).
-  std::vector<const core::FlareGhostTruthRow*> ghosts(std::int64_t frame_index,
-                                                      const std::string& camera) const;
+  std::vector<const sequence::FlareGhostTruthRow*> ghosts(std::int64_t frame_index,
+                                                          const std::string& camera) const;
   bool has_flare_truth() const { return !in_.flare_ghosts.empty(); }
   // Pixel angle of a camera; the smallest of all when the camera is unknown [rad/px].
   double ifov_rad(const std::string& camera) const;
@@ -95,11 +95,11 @@ class SequenceTruth {
   SequenceTruth() = default;
   TruthInput in_;
   std::vector<std::string> ids_;
-  std::map<std::string, std::vector<const core::IntruderTruthRow*>> by_id_;  // sorted by time
-  std::map<std::pair<std::int64_t, std::string>, bool> in_view_;             // (frame, id)
-  std::map<std::pair<std::int64_t, std::string>, std::vector<const core::FlareGhostTruthRow*>>
+  std::map<std::string, std::vector<const sequence::IntruderTruthRow*>> by_id_;  // sorted by time
+  std::map<std::pair<std::int64_t, std::string>, bool> in_view_;                 // (frame, id)
+  std::map<std::pair<std::int64_t, std::string>, std::vector<const sequence::FlareGhostTruthRow*>>
       ghosts_;  // (frame, camera)
-  std::map<std::pair<std::int64_t, std::string>, std::vector<const core::VisibilityTruthRow*>>
+  std::map<std::pair<std::int64_t, std::string>, std::vector<const sequence::VisibilityTruthRow*>>
       visibility_;  // (frame, camera)
   double frame_period_s_ = 0.1;
 };

@@ -13,7 +13,7 @@
 namespace aotrack::flare {
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, FlareConfig>
+requires std::same_as<std::remove_const_t<C>, FlareConfig>
 void visit_fields(C& c, V&& v) {
   v("reference_width_px", c.reference_width_px);
   v("window_width_px", c.window_width_px);

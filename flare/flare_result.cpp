@@ -37,20 +37,10 @@ std::string_view reject_name(RejectReason r) {
   return "off_line";
 }
 
-bool FlareMask::contains(const Eigen::Vector2d& uv) const { return touches(uv, 0.0); }
-
-bool FlareMask::touches(const Eigen::Vector2d& uv, double radius_px) const {
-  for (const auto& d : discs) {
-    const double r = d.radius_px + std::max(radius_px, 0.0);
-    if ((uv - d.centre_px).squaredNorm() <= r * r) return true;
-  }
-  return false;
-}
-
-void FlareMask::render(cv::Mat& out) const {
-  out.create(height, width, CV_8UC1);
+void render_flare_mask(const FlareMask& mask, cv::Mat& out) {
+  out.create(mask.height, mask.width, CV_8UC1);
   out.setTo(0);
-  for (const auto& d : discs) {
+  for (const auto& d : mask.discs) {
     // cv::circle with a shift of 4 fractional bits keeps sub-pixel centres.
     constexpr int kShift = 4;
     constexpr double kScale = 1 << kShift;
@@ -60,6 +50,15 @@ void FlareMask::render(cv::Mat& out) const {
                static_cast<int>(std::lround(d.radius_px * kScale)), cv::Scalar(255), cv::FILLED,
                cv::LINE_8, kShift);
   }
+}
+
+core::FlareObservation FlareResult::observation() const {
+  core::FlareObservation o;
+  o.alpha_rad = alpha_rad;
+  o.principal_point_px = principal_point_px;
+  o.sun_px = sun_px;
+  o.mask = mask;
+  return o;
 }
 
 }  // namespace aotrack::flare

@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/flare_observation.h"
+
 namespace aotrack::flare {
 
 enum class FlareMethod {
@@ -48,13 +50,13 @@ struct FlareCandidate {
   // Centre, radius and mask radius are those of the circle fitted to its rim (GhostRimFitter),
   // not its moments'.
   bool rim_fitted = false;
-  double elongation = 1.0;          // sqrt(lambda_max / lambda_min) of the second moments
-  double contrast = 0.0;            // mean grey level above the local threshold mean
-  double weight = 0.0;              // weight in the line fit and the sweep
-  double offset_px = 0.0;           // signed perpendicular distance to the line [px]
-  double m = 0.0;                   // position along the line, see the header comment
-  int window_edges = 0;             // how many of the window's two edges it reaches (0..2; 0
-                                    // for the image path's whole-image components)
+  double elongation = 1.0;  // sqrt(lambda_max / lambda_min) of the second moments
+  double contrast = 0.0;    // mean grey level above the local threshold mean
+  double weight = 0.0;      // weight in the line fit and the sweep
+  double offset_px = 0.0;   // signed perpendicular distance to the line [px]
+  double m = 0.0;           // position along the line, see the header comment
+  int window_edges = 0;     // how many of the window's two edges it reaches (0..2; 0
+                            // for the image path's whole-image components)
   RejectReason reject = RejectReason::kNone;
 };
 
@@ -74,31 +76,19 @@ struct Flare {
   int missed_frames = 0;
 };
 
-// The flare mask as discs (each flare's disc grown by the margin). Cheap to test a detection
-// against; render() draws it into a caller-owned image (no allocation when already sized).
-struct FlareMask {
-  int width = 0;   // [px]
-  int height = 0;  // [px]
-  struct Disc {
-    Eigen::Vector2d centre_px{0, 0};
-    double radius_px = 0.0;  // including the margin
-  };
-  std::vector<Disc> discs;
-
-  bool contains(const Eigen::Vector2d& uv) const;
-  // A blob of this radius centred at uv reaches into a disc.
-  bool touches(const Eigen::Vector2d& uv, double radius_px) const;
-  // out becomes CV_8UC1 width x height: 255 inside a disc, 0 elsewhere.
-  void render(cv::Mat& out) const;
-};
+// The flare mask as discs (core/flare_observation.h).
+using FlareMask = core::FlareMask;
+// out becomes CV_8UC1 mask.width x mask.height: 255 inside a disc, 0 elsewhere (no allocation
+// when out is already that size).
+void render_flare_mask(const FlareMask& mask, cv::Mat& out);
 
 struct FlareResult {
   double alpha_rad = 0.0;          // final flare direction [0, pi)
   double alpha_initial_rad = 0.0;  // where the refinement started
   FlareMethod method = FlareMethod::kImage;
-  bool converged = false;        // the last update was below alpha_threshold within max_iterations
-  int iterations = 0;            // window / candidates / fit passes run (of the kept refinement)
-  bool widened = false;          // the sun path's line came from the sweep about the prediction
+  bool converged = false;  // the last update was below alpha_threshold within max_iterations
+  int iterations = 0;      // window / candidates / fit passes run (of the kept refinement)
+  bool widened = false;    // the sun path's line came from the sweep about the prediction
   // Sun path: the sun's disk was found near its predicted image (FlareConfig::sun_snap_deg); the
   // line started from the observed sun, and sun_px is the observed one.
   bool sun_observed = false;
@@ -106,14 +96,17 @@ struct FlareResult {
   // (FlareConfig::max_sun_outside_fov_deg): nothing searched, no flares, an empty mask.
   bool searched = true;
   std::optional<double> sun_outside_fov_deg;  // sun path: how far outside the field of view
-  double window_width_px = 0.0;  // w used for this image size [px]
-  Eigen::Vector2d principal_point_px{0, 0};  // c [px]
-  std::optional<Eigen::Vector2d> sun_px;     // the sun's image (predicted or the blob's centre)
-  double sun_radius_px = 0.0;                // radius of the sun blob, when one was measured
-  std::vector<FlareCandidate> candidates;    // last pass's components, with reject reasons
-  std::vector<Flare> flares;                 // declared flares
+  double window_width_px = 0.0;               // w used for this image size [px]
+  Eigen::Vector2d principal_point_px{0, 0};   // c [px]
+  std::optional<Eigen::Vector2d> sun_px;      // the sun's image (predicted or the blob's centre)
+  double sun_radius_px = 0.0;                 // radius of the sun blob, when one was measured
+  std::vector<FlareCandidate> candidates;     // last pass's components, with reject reasons
+  std::vector<Flare> flares;                  // declared flares
   FlareMask mask;
   double time_ms = 0.0;  // wall time of the stage for this frame [ms]
+
+  // The line and the mask, for the stages after this one.
+  core::FlareObservation observation() const;
 };
 
 }  // namespace aotrack::flare

@@ -12,6 +12,6 @@ function(aotrack_add_fuzzer name)
 endfunction()
 
 aotrack_add_fuzzer(fuzz_csv SOURCES fuzz_csv.cpp LIBS aotrack_capture)
-aotrack_add_fuzzer(fuzz_yaml SOURCES fuzz_yaml.cpp LIBS aotrack_config)
+aotrack_add_fuzzer(fuzz_yaml SOURCES fuzz_yaml.cpp LIBS aotrack_config aotrack_sequence)
 aotrack_add_fuzzer(fuzz_ulog SOURCES fuzz_ulog.cpp LIBS aotrack_capture)
 aotrack_add_fuzzer(fuzz_meta SOURCES fuzz_meta.cpp LIBS aotrack_capture)

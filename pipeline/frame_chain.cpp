@@ -7,7 +7,6 @@
 #include <map>
 #include <mutex>
 
-#include "capture/frame_reader.h"
 #include "core/angles.h"
 #include "core/csv.h"
 #include "detectors/differencing_detector.h"
@@ -15,9 +14,10 @@
 #include "detectors/morphological_detector.h"
 #include "flare/flare_detector.h"
 #include "flare/sun_for_frame.h"
+#include "pipeline/dtm_terrain_query.h"
+#include "sequence/frame_reader.h"
 #include "terrain/horizon.h"
 #include "terrain/sky_mask.h"
-#include "pipeline/dtm_terrain_query.h"
 #include "tracking/tracker.h"
 
 namespace aotrack::pipeline {
@@ -52,7 +52,7 @@ struct Lane {
 }  // namespace
 
 struct FrameChain::Impl {
-  const config::LoadedSequence* seq = nullptr;
+  const sequence::LoadedSequence* seq = nullptr;
   PipelineOptions opt;
   tracking::TrackingConfig tcfg;
   std::shared_ptr<const terrain::Dtm> dtm;
@@ -70,7 +70,7 @@ struct FrameChain::Impl {
   PipelineRunStats st;
   std::mutex stats_mutex;  // stage times are recorded from concurrent steps
   // Frame readers are not thread-safe: one set per thread, opened on first use.
-  tbb::enumerable_thread_specific<std::vector<std::unique_ptr<capture::FrameReader>>> readers;
+  tbb::enumerable_thread_specific<std::vector<std::unique_ptr<sequence::FrameReader>>> readers;
 
   void add_time(const char* stage, SteadyClock::time_point t0) {
     const double ms = std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
@@ -84,18 +84,18 @@ struct FrameChain::Impl {
 FrameChain::FrameChain(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
 FrameChain::~FrameChain() = default;
 
-core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const config::LoadedSequence& seq,
+core::Result<std::unique_ptr<FrameChain>> FrameChain::create(const sequence::LoadedSequence& seq,
                                                              const PipelineOptions& opt) {
   return create_chain(seq, opt, false);
 }
 
-core::Result<std::unique_ptr<FrameChain>> FrameChain::create_live(const config::LoadedSequence& seq,
-                                                                  const PipelineOptions& opt) {
+core::Result<std::unique_ptr<FrameChain>> FrameChain::create_live(
+    const sequence::LoadedSequence& seq, const PipelineOptions& opt) {
   return create_chain(seq, opt, true);
 }
 
 core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
-    const config::LoadedSequence& seq, const PipelineOptions& opt, bool live) {
+    const sequence::LoadedSequence& seq, const PipelineOptions& opt, bool live) {
   auto impl = std::make_unique<Impl>();
   Impl& m = *impl;
   m.seq = &seq;
@@ -111,7 +111,7 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   if (auto e = opt.algorithms.detectors.differencing.validate(); !e.empty()) {
     return core::Error{"differencing detector: " + join(e)};
   }
-  const core::SequenceDescription& desc = seq.description;
+  const sequence::SequenceDescription& desc = seq.description;
   if (desc.cameras.empty()) return core::Error{seq.dir.string() + ": the sequence has no camera"};
 
   // Terrain: the sequence's DTM (heights corrected to the ellipsoid when the EGM96 grid is
@@ -153,9 +153,8 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   // The flat ground's height is also the horizon's floor beyond a DTM.
   m.horizon_options.surface_height_m = ground_m;
   m.horizon.emplace(m.dtm, m.horizon_options);
-  m.terrain_query =
-      m.dtm ? std::make_shared<DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
-            : std::make_shared<DtmTerrainQuery>(ground_m, terrain::RayOptions{});
+  m.terrain_query = m.dtm ? std::make_shared<DtmTerrainQuery>(m.dtm, terrain::RayOptions{})
+                          : std::make_shared<DtmTerrainQuery>(ground_m, terrain::RayOptions{});
 
   auto flare_det = flare::FlareDetector::create(opt.algorithms.flare);
   if (!flare_det) return core::Error{"flare: " + flare_det.error().message};
@@ -180,7 +179,7 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
       }
       // Fail early on an unreadable frame folder or video.
       auto probe =
-          capture::FrameReader::open(seq.dir, *lane.spec, ts->second, core::FrameDepth::k8);
+          sequence::FrameReader::open(seq.dir, *lane.spec, ts->second, sequence::FrameDepth::k8);
       if (!probe) return probe.error();
     }
     auto masker = terrain::SkyMasker::create(lane.model);
@@ -248,8 +247,8 @@ core::Status FrameChain::decode(FrameSet& set) const {
       continue;
     }
     if (!readers[c]) {
-      auto r = capture::FrameReader::open(m.seq->dir, *m.lanes[c].spec, *m.lanes[c].table,
-                                          core::FrameDepth::k8);
+      auto r = sequence::FrameReader::open(m.seq->dir, *m.lanes[c].spec, *m.lanes[c].table,
+                                           sequence::FrameDepth::k8);
       if (!r) return r.error();
       readers[c] = std::move(*r);
     }
@@ -303,7 +302,7 @@ core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
       auto fr = lane.flare->detect(cf.image, lane.model, sun, lane.verifier.get());
       if (!fr) return core::Error{"flare, camera " + lane.spec->id + ": " + fr.error().message};
       if (!fr->flares.empty()) ++m.st.frames_with_flares;
-      fr->mask.render(cf.flare_mask);
+      flare::render_flare_mask(fr->mask, cf.flare_mask);
       cf.flare = std::make_shared<const flare::FlareResult>(std::move(*fr));
     }
     // Hand the previous frame to this set and remember this one for the next.
@@ -421,7 +420,8 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
     cd.camera = m.lanes[c].model;
     cd.detections = cf.morph;
     cd.detections.insert(cd.detections.end(), cf.diff.begin(), cf.diff.end());
-    cd.flare = cf.flare;
+    if (cf.flare)
+      cd.flare = std::make_shared<const core::FlareObservation>(cf.flare->observation());
     cd.image_rotation = cf.image_rotation;
     m.st.morph_detections += static_cast<std::int64_t>(cf.morph.size());
     m.st.diff_detections += static_cast<std::int64_t>(cf.diff.size());

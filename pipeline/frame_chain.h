@@ -24,12 +24,12 @@
 #include <string>
 #include <vector>
 
-#include "config/sequence_loader.h"
 #include "core/detection.h"
 #include "core/meta_feed.h"
 #include "core/status.h"
-#include "pipeline/sequential_runner.h"
 #include "flare/flare_result.h"
+#include "pipeline/sequential_runner.h"
+#include "sequence/sequence_loader.h"
 #include "terrain/horizon.h"
 #include "tracking/track_report.h"
 #include "tracking/tracker_input.h"
@@ -67,11 +67,11 @@ class FrameChain {
  public:
   // seq: the loaded sequence (its directory, cameras and frame tables); it must outlive the
   // chain. Fails with the reason on an invalid configuration or unreadable DTM.
-  static core::Result<std::unique_ptr<FrameChain>> create(const config::LoadedSequence& seq,
+  static core::Result<std::unique_ptr<FrameChain>> create(const sequence::LoadedSequence& seq,
                                                           const PipelineOptions& options);
   // A live source: the cameras come from seq.description (seq.dir resolves its DTM path); there
   // are no frame tables, size() is 0 and sets come from make_live_set().
-  static core::Result<std::unique_ptr<FrameChain>> create_live(const config::LoadedSequence& seq,
+  static core::Result<std::unique_ptr<FrameChain>> create_live(const sequence::LoadedSequence& seq,
                                                                const PipelineOptions& options);
   ~FrameChain();
 
@@ -126,7 +126,7 @@ class FrameChain {
  private:
   struct Impl;
   explicit FrameChain(std::unique_ptr<Impl> impl);
-  static core::Result<std::unique_ptr<FrameChain>> create_chain(const config::LoadedSequence& seq,
+  static core::Result<std::unique_ptr<FrameChain>> create_chain(const sequence::LoadedSequence& seq,
                                                                 const PipelineOptions& options,
                                                                 bool live);
   std::unique_ptr<Impl> impl_;

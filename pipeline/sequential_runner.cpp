@@ -2,8 +2,8 @@
 
 #include <fstream>
 
-#include "config/sequence_loader.h"
 #include "pipeline/frame_chain.h"
+#include "sequence/sequence_loader.h"
 #include "tracking/track_json.h"
 
 namespace aotrack::pipeline {
@@ -13,7 +13,7 @@ core::Result<PipelineRunStats> run_pipeline(const std::filesystem::path& dir,
                                             const PipelineOptions& opt,
                                             const std::filesystem::path& tracks_file,
                                             const PipelineProgress& progress) {
-  auto seq = config::load_sequence(dir);
+  auto seq = sequence::load_sequence(dir);
   if (!seq) return seq.error();
   auto chain_r = FrameChain::create(*seq, opt);
   if (!chain_r) return chain_r.error();

@@ -12,8 +12,8 @@
 // input_queue_capacity, with a drop policy when it is full.
 //
 // Deadlines: every stage checks the frame's deadline (capture time + deadline_ns) on the
-// injected core::Clock before it runs. A late frame is marked at that stage, no later stage runs on it,
-// and it is dropped at one point, the sink, where it is counted (dropped_late) and handed to
+// injected core::Clock before it runs. A late frame is marked at that stage, no later stage runs on
+// it, and it is dropped at one point, the sink, where it is counted (dropped_late) and handed to
 // the sink callback with fate kLate. Before dropping, the runtime degrades: with less than
 // degrade_slack_ns left when a frame reaches the detectors, differencing is skipped. A frame
 // that leaves the input queue with less time left than completed frames recently needed from
@@ -34,8 +34,8 @@
 #include <tuple>
 #include <utility>
 
-#include "runtime/bounded_queue.h"
 #include "core/clock.h"
+#include "runtime/bounded_queue.h"
 #include "runtime/pipeline_config.h"
 
 namespace aotrack::runtime {
@@ -61,8 +61,8 @@ struct PipelineStages {
   // Each is called in frame order, one frame at a time.
   std::function<void(Frame&)> detect_morph;
   std::function<void(Frame&)> detect_diff;  // skipped when the frame is degraded
-  std::function<void(Frame&)> fuse;          // concurrently on different frames
-  std::function<void(Frame&)> track;         // in frame order, one frame at a time
+  std::function<void(Frame&)> fuse;         // concurrently on different frames
+  std::function<void(Frame&)> track;        // in frame order, one frame at a time
   // In frame order, once per accepted frame, whatever its fate.
   std::function<void(const Frame&)> sink;
   // Optional: a frame that never entered the stages (input queue policy).
@@ -77,7 +77,8 @@ class FramePipeline {
 
   // Precondition: config.validate() is empty and every stage callable is set (programmer
   // errors: they throw std::invalid_argument).
-  FramePipeline(const PipelineConfig& config, PipelineStages<Payload> stages, const core::Clock& clock)
+  FramePipeline(const PipelineConfig& config, PipelineStages<Payload> stages,
+                const core::Clock& clock)
       : cfg_(config),
         stages_(std::move(stages)),
         clock_(clock),
@@ -138,8 +139,7 @@ class FramePipeline {
   }
 
   PipelineReport report() const {
-    return make_report(counters_, input_.size(),
-                       in_flight_.load(std::memory_order_relaxed));
+    return make_report(counters_, input_.size(), in_flight_.load(std::memory_order_relaxed));
   }
   const PipelineConfig& config() const { return cfg_; }
 
@@ -200,8 +200,8 @@ class FramePipeline {
     std::int64_t next = 0;
     do {
       next = prev == 0 ? s : prev + (s - prev) / 8;
-    } while (!counters_.service_ema_ns.compare_exchange_weak(prev, next,
-                                                              std::memory_order_relaxed));
+    } while (
+        !counters_.service_ema_ns.compare_exchange_weak(prev, next, std::memory_order_relaxed));
   }
 
   void mark_late(Frame& f, Stage s) {
@@ -229,8 +229,7 @@ class FramePipeline {
       mark_late(f, Stage::kFlare);
       return;
     }
-    if (cfg_.degrade_slack_ns > 0 &&
-        f.ticket.deadline_utc - clock_.now() < cfg_.degrade_slack_ns) {
+    if (cfg_.degrade_slack_ns > 0 && f.ticket.deadline_utc - clock_.now() < cfg_.degrade_slack_ns) {
       f.ticket.degraded = true;
       counters_.degraded.fetch_add(1, std::memory_order_relaxed);
     }

@@ -47,7 +47,8 @@ class Pacer {
   // The wall time at which recorded time t is due (now, for as-fast-as-possible).
   core::UtcNs wall_for(core::UtcNs recorded) const {
     if (speed_ <= 0) return clock_.now();
-    return wall_t0_ + static_cast<core::UtcNs>(static_cast<double>(recorded - recorded_t0_) / speed_);
+    return wall_t0_ +
+           static_cast<core::UtcNs>(static_cast<double>(recorded - recorded_t0_) / speed_);
   }
   // Waits until recorded time t is due and returns that wall time.
   core::UtcNs wait_until(core::UtcNs recorded) {

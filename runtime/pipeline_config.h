@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "runtime/latency_histogram.h"
 #include "core/time.h"
+#include "runtime/latency_histogram.h"
 
 namespace aotrack::runtime {
 
@@ -18,9 +18,9 @@ enum class DropPolicy {
 };
 
 struct PipelineConfig {
-  int threads = 2;                        // TBB arena size: worker threads for the stages
-  int max_in_flight = 2;                  // frames inside the stages at once
-  int input_queue_capacity = 4;           // frames waiting to enter (lock-free bounded queue)
+  int threads = 2;                         // TBB arena size: worker threads for the stages
+  int max_in_flight = 2;                   // frames inside the stages at once
+  int input_queue_capacity = 4;            // frames waiting to enter (lock-free bounded queue)
   std::int64_t deadline_ns = 100'000'000;  // per frame, from its capture time
   DropPolicy drop_policy = DropPolicy::kDropOldest;
   // Degrade before dropping: skip differencing for a frame that has less than this left before
@@ -50,7 +50,7 @@ struct FrameTicket {
   core::UtcNs capture_utc = 0;
   core::UtcNs deadline_utc = 0;
   core::UtcNs admitted_utc = 0;  // when it left the input queue for the stages (threaded mode)
-  bool degraded = false;  // differencing skipped to meet the deadline
+  bool degraded = false;         // differencing skipped to meet the deadline
   FrameFate fate = FrameFate::kCompleted;
   Stage late_at = Stage::kCount;  // stage that found the frame late
   std::string failure;            // decode error, when kFailed
@@ -69,9 +69,9 @@ struct PipelineCounters {
   std::array<StageCounters, kStageCount> stages;
   LatencyHistogram end_to_end;  // capture -> sink, frames that completed
   std::atomic<std::uint64_t> submitted{0};
-  std::atomic<std::uint64_t> accepted{0};           // entered the input queue
-  std::atomic<std::uint64_t> dropped_input{0};      // dropped at the input queue (policy)
-  std::atomic<std::uint64_t> dropped_late{0};       // dropped at the sink point as late
+  std::atomic<std::uint64_t> accepted{0};       // entered the input queue
+  std::atomic<std::uint64_t> dropped_input{0};  // dropped at the input queue (policy)
+  std::atomic<std::uint64_t> dropped_late{0};   // dropped at the sink point as late
   std::atomic<std::uint64_t> failed{0};
   std::atomic<std::uint64_t> completed{0};
   std::atomic<std::uint64_t> degraded{0};
@@ -79,7 +79,7 @@ struct PipelineCounters {
   // recent service time (admission to sink) of completed frames.
   std::atomic<std::uint64_t> refused_admission{0};
   std::atomic<std::int64_t> service_ema_ns{0};  // that service time, moving average (1/8)
-  std::atomic<std::uint64_t> finished{0};  // reached the sink (completed + late + failed)
+  std::atomic<std::uint64_t> finished{0};       // reached the sink (completed + late + failed)
   std::atomic<std::int64_t> input_depth_max{0};
 };
 

@@ -7,9 +7,10 @@ add_library(aotrack_sim
   render_terrain.cpp
   aircraft_shape.cpp
   flare_layout.cpp
+  prepared_camera.cpp
   renderer.cpp
   simulation.cpp
 )
 target_link_libraries(aotrack_sim
-  PUBLIC aotrack_core aotrack_config aotrack_flare aotrack_terrain opencv_core TBB::tbb
+  PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_flare aotrack_terrain opencv_core TBB::tbb
   PRIVATE aotrack_warnings)

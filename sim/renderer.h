@@ -21,32 +21,14 @@
 #include <vector>
 
 #include "core/camera.h"
-#include "core/sequence.h"
+#include "sequence/sequence.h"
 #include "sim/aircraft_shape.h"
 #include "sim/flare_layout.h"
+#include "sim/prepared_camera.h"
 #include "sim/render_terrain.h"
 #include "sim/scenario.h"
 
 namespace aotrack::sim {
-
-// A camera ready for rendering: its model and a table of pixel rays.
-class PreparedCamera {
- public:
-  explicit PreparedCamera(core::CameraSpec spec);
-  const core::CameraSpec& spec() const { return spec_; }
-  const core::CameraModel& model() const { return model_; }
-  // Undistorted normalised coordinates (x/z, y/z) of pixel (u, v).
-  Eigen::Vector2f normalised(int u, int v) const;
-
- private:
-  core::CameraSpec spec_;
-  core::CameraModel model_;
-  bool pinhole_ = true;
-  int step_ = 8;
-  int gw_ = 0;
-  int gh_ = 0;
-  std::vector<Eigen::Vector2f> grid_;
-};
 
 constexpr int kBlurSamples = 8;  // time samples across the exposure
 

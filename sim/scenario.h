@@ -14,8 +14,8 @@
 #include <vector>
 
 #include "core/geodesy.h"
-#include "core/sequence.h"
 #include "core/time.h"
+#include "sequence/sequence.h"
 
 namespace aotrack::sim {
 

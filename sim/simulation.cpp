@@ -4,13 +4,13 @@
 #include <cmath>
 #include <sstream>
 
-#include "config/sequence_loader.h"
-#include "config/sequence_yaml.h"
 #include "core/angles.h"
-#include "core/sequence_writer.h"
 #include "core/time.h"
 #include "flare/sun_in_camera.h"
 #include "flare/sun_position.h"
+#include "sequence/sequence_loader.h"
+#include "sequence/sequence_writer.h"
+#include "sequence/sequence_yaml.h"
 #include "sim/aircraft_shape.h"
 #include "sim/hash_noise.h"
 #include "sim/renderer.h"
@@ -37,7 +37,7 @@ Eigen::Vector3d sun_dir_ned(core::UtcNs utc, const core::Geodetic& g) {
 // Ownship samples from an imported sequence (nav + attitude), 10 Hz over the scenario.
 Result<OwnshipTrajectory> trajectory_from_log(Scenario& s, std::vector<std::string>& notes) {
   const LogTrajectory& lg = *s.ownship.log;
-  auto seq = config::load_sequence(lg.sequence);
+  auto seq = sequence::load_sequence(lg.sequence);
   if (!seq) return Error{"ownship.log: " + seq.error().message};
   const core::MetaFeed feed = seq->make_meta_feed();
   if (!feed.nav_first() || !feed.attitude_first()) {
@@ -207,7 +207,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
   const Scenario& s = world.scenario;
 
   // Sequence description.
-  core::SequenceDescription desc;
+  sequence::SequenceDescription desc;
   desc.name = s.name;
   desc.description = s.description.empty() ? "simulated by aotrack sim" : s.description;
   desc.start_utc = s.start_utc;
@@ -219,17 +219,17 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
     cam.frames = f;
     desc.cameras.push_back(cam);
   }
-  core::NavSourceSpec nav;
+  sequence::NavSourceSpec nav;
   nav.description = "simulated GPS";
   nav.max_gap_s = std::max(2.0, 3.0 / s.errors.gps.rate_hz);
   desc.nav = nav;
-  core::AttitudeSourceSpec att;
+  sequence::AttitudeSourceSpec att;
   att.description = "simulated IMU/AHRS";
   att.max_gap_s = std::max(1.0, 3.0 / s.errors.imu.rate_hz);
   desc.attitude = att;
   desc.dtm = s.environment.dtm;
   desc.flat_ground_height_m = s.environment.ground_alt_m;  // everywhere the DTM does not cover
-  core::WriterColumns cols;
+  sequence::WriterColumns cols;
   cols.nav_velocity = true;
   cols.nav_fix = true;
   cols.ownship_velocity = true;
@@ -238,9 +238,9 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
   cols.ghost_intensity = true;
   cols.visibility_occluded = true;
   cols.visibility_wingspan = true;
-  auto writer_r = core::SequenceWriter::create(out, desc, cols, options.overwrite);
+  auto writer_r = sequence::SequenceWriter::create(out, desc, cols, options.overwrite);
   if (!writer_r) return writer_r.error();
-  core::SequenceWriter& wr = **writer_r;
+  sequence::SequenceWriter& wr = **writer_r;
   auto check = [](const core::Status& st) -> std::optional<Error> {
     if (!st) return st.error();
     return std::nullopt;
@@ -271,7 +271,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
     const double t = static_cast<double>(i) / ie.rate_hz;
     if (t > T + 1e-9) break;
     const OwnshipState truth = world.ownship->at(t);
-    core::OwnshipTruthRow tr;
+    sequence::OwnshipTruthRow tr;
     tr.utc_ns = utc_at(s, t);
     tr.position = truth.position;
     tr.attitude = truth.euler();
@@ -321,7 +321,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
       }
       a.R_EB = it.R_EB();
       in.aircraft.push_back(a);
-      core::IntruderTruthRow ir;
+      sequence::IntruderTruthRow ir;
       ir.utc_ns = utc;
       ir.id = a.id;
       ir.position = it.position(t);
@@ -335,7 +335,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
       RenderedFrame fr = renderer.render(in, cam, static_cast<int>(c), s.output.sky_mask);
       if (auto e = check(wr.write_frame(id, k, utc, fr.image))) return *e;
       const flare::SunInCamera sc = flare::sun_in_camera(in.sun_ned, in.R_BN, cam.model());
-      core::FlareTruthRow f;
+      sequence::FlareTruthRow f;
       f.frame_index = k;
       f.camera = id;
       f.utc_ns = utc;
@@ -347,7 +347,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
       f.sun_visible = fr.sun_visible;
       if (auto e = check(wr.write_flare_truth(f))) return *e;
       for (const GhostInstance& g : fr.flare.ghosts) {
-        core::FlareGhostTruthRow gr;
+        sequence::FlareGhostTruthRow gr;
         gr.frame_index = k;
         gr.camera = id;
         gr.ghost = g.index;
@@ -358,7 +358,7 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
         if (auto e = check(wr.write_flare_ghost_truth(gr))) return *e;
       }
       for (const AircraftTruth& a : fr.aircraft) {
-        core::VisibilityTruthRow v;
+        sequence::VisibilityTruthRow v;
         v.frame_index = k;
         v.camera = id;
         v.utc_ns = utc;
@@ -377,7 +377,8 @@ Result<SimSummary> run_simulation(const Scenario& scenario, const std::filesyste
     if (progress) progress(k + 1, n_frames);
   }
   if (auto e = check(wr.close())) return *e;
-  if (auto e = check(config::save_sequence_yaml(wr.written_description(), out / "sequence.yaml"))) {
+  if (auto e =
+          check(sequence::save_sequence_yaml(wr.written_description(), out / "sequence.yaml"))) {
     return *e;
   }
   SimSummary sum;

@@ -1,6 +1,6 @@
 #pragma once
 // Runs a scenario: builds the true trajectories, the terrain and the cameras, renders every frame
-// of every camera, and streams the result into a sequence directory (core::SequenceWriter):
+// of every camera, and streams the result into a sequence directory (sequence::SequenceWriter):
 // frames, timestamps, nav.csv and attitude.csv as the sensors measured them (with the scenario's
 // GPS/IMU errors), sequence.yaml, and truth/ (true ownship pose, intruder trajectories, per
 // frame and camera the intruders' pixels, visibility and range, alpha_true and the ghosts,

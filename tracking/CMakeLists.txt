@@ -17,5 +17,5 @@ add_library(aotrack_tracking
   track_json.cpp
 )
 target_link_libraries(aotrack_tracking
-  PUBLIC aotrack_core aotrack_flare nlohmann_json::nlohmann_json
+  PUBLIC aotrack_core nlohmann_json::nlohmann_json
   PRIVATE aotrack_warnings)

@@ -7,7 +7,7 @@
 
 namespace aotrack::tracking {
 
-FlareLineGeometry flare_line_geometry(const flare::FlareResult& flare,
+FlareLineGeometry flare_line_geometry(const core::FlareObservation& flare,
                                       const core::CameraModel& camera) {
   FlareLineGeometry g;
   g.c = flare.principal_point_px;

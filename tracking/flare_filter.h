@@ -20,7 +20,7 @@
 #include <vector>
 
 #include "core/camera.h"
-#include "flare/flare_result.h"
+#include "core/flare_observation.h"
 #include "tracking/filter_verdict.h"
 #include "tracking/track.h"
 #include "tracking/tracking_config.h"
@@ -28,14 +28,15 @@
 namespace aotrack::tracking {
 
 // The flare line of one camera and frame: principal point c, the sun's image s (or, when the sun
-// is not imaged, the point one focal length from c along the line, as in flare/flare_result.h)
+// is not imaged, the point one focal length from c along the line, as in
+// core/flare_observation.h)
 // and the line angle alpha.
 struct FlareLineGeometry {
   Eigen::Vector2d c{0, 0};
   Eigen::Vector2d s{0, 0};
   double alpha_rad = 0.0;
 };
-FlareLineGeometry flare_line_geometry(const flare::FlareResult& flare,
+FlareLineGeometry flare_line_geometry(const core::FlareObservation& flare,
                                       const core::CameraModel& camera);
 // Unit direction l along the line toward s and its normal n = (-l_y, l_x).
 void flare_line_axes(const FlareLineGeometry& g, Eigen::Vector2d& l, Eigen::Vector2d& n);

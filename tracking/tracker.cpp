@@ -70,21 +70,59 @@ int Tracker::camera_slot(const std::string& id, const core::CameraModel& model) 
   return static_cast<int>(camera_ids_.size() - 1);
 }
 
+// What one frame's steps share.
+struct Tracker::FrameWork {
+  const TrackerInput& frame;
+  TrackerFrameStats& stats;
+  std::vector<int> slots;         // registry slot of each of the frame's cameras
+  std::vector<int> frame_camera;  // frame camera of each registry slot (-1: not in this frame)
+  Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
+  std::vector<Measurement> meas;
+  std::vector<char> masked, masked_centre;  // measurement in the flare mask (box, centre)
+  std::vector<char> gated_by_any;           // some track's gate holds the measurement
+  AssociationResult assignment;
+  Eigen::Vector3d ownship_ecef{0, 0, 0};
+};
+
 core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   if (started_ && frame.utc_ns <= last_utc_) {
     return core::Error{"tracker: frame " + std::to_string(frame.frame_index) + " at utc_ns " +
                        std::to_string(frame.utc_ns) + " is not after the previous frame (" +
                        std::to_string(last_utc_) + ")"};
   }
-  const LifecycleConfig& life = config_.lifecycle;
-  const double dt = started_ ? seconds(frame.utc_ns - last_utc_) : 0.0;
-  const double accel = core::deg2rad(config_.noise.accel_sigma_dps2);
-  const double q = accel * accel;  // density over 1 s
   TrackerOutput out;
   out.frame_index = frame.frame_index;
   out.utc_ns = frame.utc_ns;
-  TrackerFrameStats& st = out.stats;
+  FrameWork w{frame, out.stats};
 
+  predict(started_ ? seconds(frame.utc_ns - last_utc_) : 0.0);
+  fuse(w);
+  associate(w);
+  update(w);
+  spawn(w);
+  advance_lifecycle(frame.utc_ns);
+  delete_duplicates();
+  for (Track& t : tracks_) {
+    if (t.status != TrackStatus::kDeleted && t.associated_this_frame && !t.rejected()) {
+      run_filters(t, frame.frame_index);
+    }
+  }
+
+  for (const Track& t : tracks_) {
+    out.tracks.push_back(
+        report(t, frame,
+               frame.meta.attitude_valid ? std::optional<Eigen::Matrix3d>(w.R_BN) : std::nullopt));
+    if (t.status == TrackStatus::kDeleted) ++out.stats.deleted_tracks;
+  }
+  std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
+  started_ = true;
+  last_utc_ = frame.utc_ns;
+  return out;
+}
+
+void Tracker::predict(double dt) {
+  const double accel = core::deg2rad(config_.noise.accel_sigma_dps2);
+  const double q = accel * accel;  // density over 1 s
   for (Track& t : tracks_) {
     t.filter.predict(dt, q);
     ++t.age_frames;
@@ -92,128 +130,143 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     t.hit_this_frame = false;
     t.associated_this_frame = false;
   }
+}
 
-  std::vector<int> slots;
+void Tracker::fuse(FrameWork& w) {
+  const TrackerInput& frame = w.frame;
+  TrackerFrameStats& st = w.stats;
   for (const CameraDetections& c : frame.cameras) {
-    slots.push_back(camera_slot(c.camera_id, c.camera));
+    w.slots.push_back(camera_slot(c.camera_id, c.camera));
     st.detections += static_cast<int>(c.detections.size());
   }
-  std::vector<Measurement> meas;
-  Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
+  w.frame_camera.assign(camera_ids_.size(), -1);
+  for (std::size_t c = 0; c < w.slots.size(); ++c) {
+    w.frame_camera[static_cast<std::size_t>(w.slots[c])] = static_cast<int>(c);
+  }
   st.attitude_valid = frame.meta.attitude_valid;
   if (frame.meta.attitude_valid) {
     const AidedAttitude att = aiding_.update(
         frame.frame_index, frame.meta.q_BN.normalized().toRotationMatrix(), frame.cameras);
-    R_BN = att.R_BN;
+    w.R_BN = att.R_BN;
     st.attitude_aided = att.aided;
     st.attitude_gate_failed = att.gate_failed;
     st.attitude_sigma_deg = core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
-    meas = fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise, att.cov);
+    w.meas = fuse_detections(frame.cameras, w.R_BN, config_.fusion, config_.noise, att.cov);
   } else {
     aiding_.reset();
   }
-  st.measurements = static_cast<int>(meas.size());
+  st.measurements = static_cast<int>(w.meas.size());
   const bool lff = config_.flare_filter.enabled;
-  std::vector<char> masked(meas.size(), 0);
-  std::vector<char> masked_centre(meas.size(), 0);
-  for (std::size_t j = 0; j < meas.size(); ++j) {
-    masked[j] = lff && meas[j].in_flare_mask();
-    masked_centre[j] = lff && meas[j].centre_in_flare_mask();
-    st.masked_measurements += masked[j];
+  w.masked.assign(w.meas.size(), 0);
+  w.masked_centre.assign(w.meas.size(), 0);
+  for (std::size_t j = 0; j < w.meas.size(); ++j) {
+    w.masked[j] = lff && w.meas[j].in_flare_mask();
+    w.masked_centre[j] = lff && w.meas[j].centre_in_flare_mask();
+    st.masked_measurements += w.masked[j];
   }
+  w.ownship_ecef = core::ecef_from_geodetic(frame.meta.position);
+}
 
-  // Gating.
+GateEntry Tracker::gate(const Track& t, const Measurement& m,
+                        const std::optional<ArtifactPrediction>& art) const {
+  GateEntry g;
+  if (art) {
+    // Gate in the image against the artifact's own motion model.
+    const double art_gate = config_.gating.artifact_gate_px;
+    for (const MeasurementView& v : m.views) {
+      if (v.camera != art->frame_camera) continue;
+      const double dist = (v.pixel - art->pixel).norm();
+      if (dist <= art_gate) {
+        g.feasible = true;
+        g.mahalanobis2 = config_.gating.gate_chi2 * (dist / art_gate) * (dist / art_gate);
+      }
+    }
+    return g;
+  }
+  const Innovation in = t.filter.innovation(m.ray_ned, m.cov_ned);
+  g.mahalanobis2 = in.mahalanobis2;
+  g.feasible = in.mahalanobis2 <= config_.gating.gate_chi2 &&
+               in.residual.norm() <= core::deg2rad(config_.gating.max_residual_deg);
+  if (m.polarity != t.polarity) g.mahalanobis2 += config_.gating.polarity_change_cost;
+  return g;
+}
+
+void Tracker::associate(FrameWork& w) {
   const int nt = static_cast<int>(tracks_.size());
-  const int nm = static_cast<int>(meas.size());
-  const double max_residual = core::deg2rad(config_.gating.max_residual_deg);
+  const int nm = static_cast<int>(w.meas.size());
   std::vector<GateEntry> gates(static_cast<std::size_t>(nt * nm));
-  std::vector<char> gated_by_any(meas.size(), 0);
-  // Frame camera index of each registry slot (-1: not in this frame).
-  std::vector<int> frame_camera(camera_ids_.size(), -1);
-  for (std::size_t c = 0; c < slots.size(); ++c)
-    frame_camera[static_cast<std::size_t>(slots[c])] = static_cast<int>(c);
-  const double art_gate = config_.gating.artifact_gate_px;
+  w.gated_by_any.assign(w.meas.size(), 0);
   for (int i = 0; i < nt; ++i) {
     const Track& t = tracks_[static_cast<std::size_t>(i)];
     const std::optional<ArtifactPrediction> art =
-        frame.meta.attitude_valid ? predict_artifact(t, frame, frame_camera, R_BN) : std::nullopt;
+        w.frame.meta.attitude_valid ? predict_artifact(t, w.frame, w.frame_camera, w.R_BN)
+                                    : std::nullopt;
     for (int j = 0; j < nm; ++j) {
       GateEntry& g = gates[static_cast<std::size_t>(i * nm + j)];
-      if (art) {
-        // Gate in the image against the artifact's own motion model.
-        for (const MeasurementView& v : meas[j].views) {
-          if (v.camera != art->frame_camera) continue;
-          const double dist = (v.pixel - art->pixel).norm();
-          if (dist <= art_gate) {
-            g.feasible = true;
-            g.mahalanobis2 = config_.gating.gate_chi2 * (dist / art_gate) * (dist / art_gate);
-          }
-        }
-      } else {
-        const Innovation in = t.filter.innovation(meas[j].ray_ned, meas[j].cov_ned);
-        g.mahalanobis2 = in.mahalanobis2;
-        g.feasible =
-            in.mahalanobis2 <= config_.gating.gate_chi2 && in.residual.norm() <= max_residual;
-        if (meas[j].polarity != t.polarity) g.mahalanobis2 += config_.gating.polarity_change_cost;
-      }
-      if (g.feasible) gated_by_any[j] = 1;
+      g = gate(t, w.meas[static_cast<std::size_t>(j)], art);
+      if (g.feasible) w.gated_by_any[static_cast<std::size_t>(j)] = 1;
     }
   }
-  const AssociationResult asg = global_nearest_neighbour(gates, nt, nm, config_.gating.gate_chi2);
+  w.assignment = global_nearest_neighbour(gates, nt, nm, config_.gating.gate_chi2);
+}
 
-  const core::Geodetic ownship = frame.meta.position;
-  const Eigen::Vector3d ownship_ecef = core::ecef_from_geodetic(ownship);
-  auto make_record = [&](const Measurement& m, bool is_masked, bool is_masked_centre) {
-    HitRecord r;
-    r.frame_index = frame.frame_index;
-    r.utc_ns = frame.utc_ns;
-    const MeasurementView& v = m.primary();
-    const CameraDetections& cam = frame.cameras[static_cast<std::size_t>(v.camera)];
-    r.camera_slot = slots[static_cast<std::size_t>(v.camera)];
-    r.pixel = v.pixel;
-    r.ray_ned = m.ray_ned;
-    r.R_CN = cam.camera.R_CB() * R_BN;
-    r.masked = is_masked;
-    r.masked_centre = is_masked_centre;
-    r.nav_valid = frame.meta.nav_valid;
-    r.ownship = ownship;
-    r.ownship_ecef = ownship_ecef;
-    if (cam.flare) {
-      const FlareLineGeometry g = flare_line_geometry(*cam.flare, cam.camera);
-      r.has_flare = true;
-      r.flare_c = g.c;
-      r.flare_s = g.s;
-      r.flare_alpha_rad = g.alpha_rad;
-    }
-    return r;
-  };
-  auto remember = [&](Track& t, HitRecord r) {
-    t.history.push_back(std::move(r));
-    while (static_cast<int>(t.history.size()) > config_.history_hits) t.history.pop_front();
-  };
-  auto take_attributes = [](Track& t, const Measurement& m, int slot) {
-    t.last_camera_slot = slot;
-    t.last_pixel = m.primary().pixel;
-    t.score = t.hits <= 1 ? m.score : 0.7 * t.score + 0.3 * m.score;
-    t.size_px = m.size_px;
-    t.contrast = m.contrast;
-    (m.polarity == core::Polarity::kDark ? t.dark_hits : t.bright_hits) += 1;
-    t.polarity = t.dark_hits >= t.bright_hits ? core::Polarity::kDark : core::Polarity::kBright;
-    t.detectors |= m.detectors;
-  };
+HitRecord Tracker::make_record(const FrameWork& w, const Measurement& m, bool masked,
+                               bool masked_centre) const {
+  const TrackerInput& frame = w.frame;
+  HitRecord r;
+  r.frame_index = frame.frame_index;
+  r.utc_ns = frame.utc_ns;
+  const MeasurementView& v = m.primary();
+  const CameraDetections& cam = frame.cameras[static_cast<std::size_t>(v.camera)];
+  r.camera_slot = w.slots[static_cast<std::size_t>(v.camera)];
+  r.pixel = v.pixel;
+  r.ray_ned = m.ray_ned;
+  r.R_CN = cam.camera.R_CB() * w.R_BN;
+  r.masked = masked;
+  r.masked_centre = masked_centre;
+  r.nav_valid = frame.meta.nav_valid;
+  r.ownship = frame.meta.position;
+  r.ownship_ecef = w.ownship_ecef;
+  if (cam.flare) {
+    const FlareLineGeometry g = flare_line_geometry(*cam.flare, cam.camera);
+    r.has_flare = true;
+    r.flare_c = g.c;
+    r.flare_s = g.s;
+    r.flare_alpha_rad = g.alpha_rad;
+  }
+  return r;
+}
 
+void Tracker::remember(Track& t, HitRecord r) const {
+  t.history.push_back(std::move(r));
+  while (static_cast<int>(t.history.size()) > config_.history_hits) t.history.pop_front();
+}
+
+void Tracker::take_attributes(Track& t, const Measurement& m, int slot) {
+  t.last_camera_slot = slot;
+  t.last_pixel = m.primary().pixel;
+  t.score = t.hits <= 1 ? m.score : 0.7 * t.score + 0.3 * m.score;
+  t.size_px = m.size_px;
+  t.contrast = m.contrast;
+  (m.polarity == core::Polarity::kDark ? t.dark_hits : t.bright_hits) += 1;
+  t.polarity = t.dark_hits >= t.bright_hits ? core::Polarity::kDark : core::Polarity::kBright;
+  t.detectors |= m.detectors;
+}
+
+void Tracker::update(FrameWork& w) {
+  const int nt = static_cast<int>(tracks_.size());
   for (int i = 0; i < nt; ++i) {
     Track& t = tracks_[static_cast<std::size_t>(i)];
-    const int j = asg.measurement_of_track[static_cast<std::size_t>(i)];
+    const int j = w.assignment.measurement_of_track[static_cast<std::size_t>(i)];
     if (j < 0) {
       ++t.consecutive_misses;
       continue;
     }
-    const Measurement& m = meas[static_cast<std::size_t>(j)];
-    ++st.associated;
+    const auto jj = static_cast<std::size_t>(j);
+    const Measurement& m = w.meas[jj];
+    ++w.stats.associated;
     t.associated_this_frame = true;
-    HitRecord rec = make_record(m, masked[static_cast<std::size_t>(j)] != 0,
-                                masked_centre[static_cast<std::size_t>(j)] != 0);
+    HitRecord rec = make_record(w, m, w.masked[jj] != 0, w.masked_centre[jj] != 0);
     if (rec.masked) {
       ++t.masked;
       ++t.consecutive_misses;
@@ -233,37 +286,40 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
       t.hit_bits |= 1u;
       t.hit_this_frame = true;
       t.consecutive_misses = 0;
-      t.last_hit_utc = frame.utc_ns;
+      t.last_hit_utc = w.frame.utc_ns;
       take_attributes(t, m, rec.camera_slot);
     }
     remember(t, std::move(rec));
   }
+}
 
-  // New tentative tracks.
-  for (int j = 0; j < nm; ++j) {
-    if (asg.track_of_measurement[static_cast<std::size_t>(j)] >= 0) continue;
-    if (masked[static_cast<std::size_t>(j)] || gated_by_any[static_cast<std::size_t>(j)]) continue;
-    const Measurement& m = meas[static_cast<std::size_t>(j)];
+void Tracker::spawn(FrameWork& w) {
+  for (std::size_t j = 0; j < w.meas.size(); ++j) {
+    if (w.assignment.track_of_measurement[j] >= 0) continue;
+    if (w.masked[j] || w.gated_by_any[j]) continue;
+    const Measurement& m = w.meas[j];
     Track t;
     t.id = next_id_++;
     t.filter =
         BearingFilter(m.ray_ned, m.cov_ned, core::deg2rad(config_.noise.initial_rate_sigma_dps));
-    t.first_frame = frame.frame_index;
-    t.first_utc = frame.utc_ns;
-    t.last_hit_utc = frame.utc_ns;
+    t.first_frame = w.frame.frame_index;
+    t.first_utc = w.frame.utc_ns;
+    t.last_hit_utc = w.frame.utc_ns;
     t.age_frames = 1;
     t.hits = 1;
     t.hit_bits = 1u;
     t.hit_this_frame = true;
     t.associated_this_frame = true;
-    HitRecord rec = make_record(m, false, false);
+    HitRecord rec = make_record(w, m, false, false);
     take_attributes(t, m, rec.camera_slot);
     remember(t, std::move(rec));
     tracks_.push_back(std::move(t));
-    ++st.new_tracks;
+    ++w.stats.new_tracks;
   }
+}
 
-  // Lifecycle.
+void Tracker::advance_lifecycle(core::UtcNs utc_ns) {
+  const LifecycleConfig& life = config_.lifecycle;
   const std::uint64_t window =
       life.confirm_n >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << life.confirm_n) - 1);
   const double max_sigma = core::deg2rad(life.max_bearing_sigma_deg);
@@ -282,56 +338,39 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
       t.status = TrackStatus::kConfirmed;
     } else {
       t.status = TrackStatus::kCoasting;
-      if (seconds(frame.utc_ns - t.last_hit_utc) > life.coast_max_s) {
-        t.status = TrackStatus::kDeleted;
-      }
+      if (seconds(utc_ns - t.last_hit_utc) > life.coast_max_s) t.status = TrackStatus::kDeleted;
     }
     if (t.status != TrackStatus::kDeleted && t.artifact.kind == RejectReason::kNone &&
         t.filter.bearing_sigma_max_rad() > max_sigma) {
       t.status = TrackStatus::kDeleted;
     }
   }
+}
 
-  // Duplicates: the worse of two tracks that stay together is deleted.
-  if (life.duplicate_radius_mrad > 0) {
-    const double radius = life.duplicate_radius_mrad * 1e-3;
-    std::vector<char> near(tracks_.size(), 0);
-    for (std::size_t a = 0; a < tracks_.size(); ++a) {
-      if (tracks_[a].status == TrackStatus::kDeleted) continue;
-      for (std::size_t b = a + 1; b < tracks_.size(); ++b) {
-        if (tracks_[b].status == TrackStatus::kDeleted) continue;
-        if (angle_between(tracks_[a].filter.bearing(), tracks_[b].filter.bearing()) > radius) {
-          continue;
-        }
-        // tracks_ is in creation order: a is older. Keep the better, then the older.
-        const std::size_t worse = keep_rank(tracks_[b]) <= keep_rank(tracks_[a]) ? b : a;
-        near[worse] = 1;
+void Tracker::delete_duplicates() {
+  const LifecycleConfig& life = config_.lifecycle;
+  if (life.duplicate_radius_mrad <= 0) return;
+  const double radius = life.duplicate_radius_mrad * 1e-3;
+  std::vector<char> near(tracks_.size(), 0);
+  for (std::size_t a = 0; a < tracks_.size(); ++a) {
+    if (tracks_[a].status == TrackStatus::kDeleted) continue;
+    for (std::size_t b = a + 1; b < tracks_.size(); ++b) {
+      if (tracks_[b].status == TrackStatus::kDeleted) continue;
+      if (angle_between(tracks_[a].filter.bearing(), tracks_[b].filter.bearing()) > radius) {
+        continue;
       }
-    }
-    for (std::size_t k = 0; k < tracks_.size(); ++k) {
-      Track& t = tracks_[k];
-      t.duplicate_frames = near[k] ? t.duplicate_frames + 1 : 0;
-      if (t.status != TrackStatus::kDeleted && t.duplicate_frames >= life.duplicate_frames) {
-        t.status = TrackStatus::kDeleted;
-      }
+      // tracks_ is in creation order: a is older. Keep the better, then the older.
+      const std::size_t worse = keep_rank(tracks_[b]) <= keep_rank(tracks_[a]) ? b : a;
+      near[worse] = 1;
     }
   }
-
-  for (Track& t : tracks_) {
-    if (t.status != TrackStatus::kDeleted && t.associated_this_frame && !t.rejected()) {
-      run_filters(t, frame.frame_index);
+  for (std::size_t k = 0; k < tracks_.size(); ++k) {
+    Track& t = tracks_[k];
+    t.duplicate_frames = near[k] ? t.duplicate_frames + 1 : 0;
+    if (t.status != TrackStatus::kDeleted && t.duplicate_frames >= life.duplicate_frames) {
+      t.status = TrackStatus::kDeleted;
     }
   }
-
-  for (const Track& t : tracks_) {
-    out.tracks.push_back(report(
-        t, frame, frame.meta.attitude_valid ? std::optional<Eigen::Matrix3d>(R_BN) : std::nullopt));
-    if (t.status == TrackStatus::kDeleted) ++st.deleted_tracks;
-  }
-  std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
-  started_ = true;
-  last_utc_ = frame.utc_ns;
-  return out;
 }
 
 void Tracker::run_filters(Track& t, std::int64_t frame_index) {

@@ -32,7 +32,9 @@
 #include <vector>
 
 #include "core/result.h"
+#include "tracking/association.h"
 #include "tracking/attitude_aiding.h"
+#include "tracking/measurement.h"
 #include "tracking/track.h"
 #include "tracking/track_report.h"
 #include "tracking/tracker_input.h"
@@ -54,15 +56,28 @@ class Tracker {
 
   const TrackingConfig& config() const { return config_; }
   const std::vector<Track>& tracks() const { return tracks_; }
-  // Camera ids seen so far, by registry slot.
-  const std::vector<std::string>& camera_ids() const { return camera_ids_; }
 
  private:
   struct ArtifactPrediction {
     int frame_camera = 0;  // index into TrackerInput::cameras
     Eigen::Vector2d pixel{0, 0};
   };
+  struct FrameWork;
   int camera_slot(const std::string& id, const core::CameraModel& model);
+  // The steps of process(), in order (the header comment's 1-7).
+  void predict(double dt);
+  void fuse(FrameWork& w);
+  void associate(FrameWork& w);
+  void update(FrameWork& w);
+  void spawn(FrameWork& w);
+  void advance_lifecycle(core::UtcNs utc_ns);
+  void delete_duplicates();
+  GateEntry gate(const Track& t, const Measurement& m,
+                 const std::optional<ArtifactPrediction>& art) const;
+  HitRecord make_record(const FrameWork& w, const Measurement& m, bool masked,
+                        bool masked_centre) const;
+  void remember(Track& t, HitRecord r) const;
+  static void take_attributes(Track& t, const Measurement& m, int slot);
   std::optional<ArtifactPrediction> predict_artifact(const Track& t, const TrackerInput& frame,
                                                      const std::vector<int>& frame_camera,
                                                      const Eigen::Matrix3d& R_BN) const;

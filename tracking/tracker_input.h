@@ -1,6 +1,7 @@
 #pragma once
 // What the tracker consumes for one frame: the pose at the frame's time and, for every camera,
-// its model, the detections of both detectors and (when the flare stage ran) its flare result.
+// its model, the detections of both detectors and (when the flare stage ran) its flare line and
+// mask.
 // Time comes in with the frame; the tracker has no clock of its own. Plain values.
 
 #include <Eigen/Core>
@@ -12,9 +13,9 @@
 
 #include "core/camera.h"
 #include "core/detection.h"
+#include "core/flare_observation.h"
 #include "core/meta_feed.h"
 #include "core/time.h"
-#include "flare/flare_result.h"
 
 namespace aotrack::tracking {
 
@@ -33,9 +34,9 @@ struct CameraDetections {
   std::string camera_id;
   core::CameraModel camera;                 // intrinsics and R_CB
   std::vector<core::Detection> detections;  // both detectors, any order
-  // The flare stage's result for this camera and frame; null when it did not run (no flare
-  // filter, or a camera without flare processing).
-  std::shared_ptr<const flare::FlareResult> flare;
+  // The flare stage's line and mask for this camera and frame; null when it did not run (no
+  // flare filter, or a camera without flare processing).
+  std::shared_ptr<const core::FlareObservation> flare;
   // The camera's rotation since its previous frame from the images; empty when not measured
   // (first frame, differencing off, too little texture).
   std::optional<ImageRotation> image_rotation;

@@ -3,7 +3,8 @@
 // every reader and writer of it: visit_fields(c, v) calls v(key, field) for each field in
 // declaration order (a nested struct is one field; the visitor recurses through visit_fields).
 // config/ builds the YAML sections, the effective configuration and docs/configuration.md
-// on it; this module stays free of any file format. Meanings and ranges: tracking/tracking_config.h.
+// on it; this module stays free of any file format. Meanings and ranges:
+// tracking/tracking_config.h.
 
 #include <concepts>
 #include <type_traits>
@@ -13,14 +14,14 @@
 namespace aotrack::tracking {
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, FusionConfig>
+requires std::same_as<std::remove_const_t<C>, FusionConfig>
 void visit_fields(C& c, V&& v) {
   v("cluster_radius_px", c.cluster_radius_px);
   v("cross_camera_radius_mrad", c.cross_camera_radius_mrad);
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, NoiseConfig>
+requires std::same_as<std::remove_const_t<C>, NoiseConfig>
 void visit_fields(C& c, V&& v) {
   v("pixel_sigma_px", c.pixel_sigma_px);
   v("roll_sigma_deg", c.roll_sigma_deg);
@@ -31,7 +32,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, AttitudeAidingConfig>
+requires std::same_as<std::remove_const_t<C>, AttitudeAidingConfig>
 void visit_fields(C& c, V&& v) {
   v("enabled", c.enabled);
   v("registration_floor_mrad", c.registration_floor_mrad);
@@ -41,7 +42,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, GatingConfig>
+requires std::same_as<std::remove_const_t<C>, GatingConfig>
 void visit_fields(C& c, V&& v) {
   v("gate_chi2", c.gate_chi2);
   v("max_residual_deg", c.max_residual_deg);
@@ -50,7 +51,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, LifecycleConfig>
+requires std::same_as<std::remove_const_t<C>, LifecycleConfig>
 void visit_fields(C& c, V&& v) {
   v("confirm_m", c.confirm_m);
   v("confirm_n", c.confirm_n);
@@ -63,7 +64,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, StaticFilterConfig>
+requires std::same_as<std::remove_const_t<C>, StaticFilterConfig>
 void visit_fields(C& c, V&& v) {
   v("enabled", c.enabled);
   v("min_hits", c.min_hits);
@@ -73,7 +74,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, GroundFilterConfig>
+requires std::same_as<std::remove_const_t<C>, GroundFilterConfig>
 void visit_fields(C& c, V&& v) {
   v("enabled", c.enabled);
   v("min_hits", c.min_hits);
@@ -84,7 +85,7 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, FlareFilterConfig>
+requires std::same_as<std::remove_const_t<C>, FlareFilterConfig>
 void visit_fields(C& c, V&& v) {
   v("enabled", c.enabled);
   v("mask_min_hits", c.mask_min_hits);
@@ -99,7 +100,7 @@ void visit_fields(C& c, V&& v) {
 
 // Without `fusion`: it configures the fusion stage, a section of its own in a file.
 template <class C, class V>
-  requires std::same_as<std::remove_const_t<C>, TrackingConfig>
+requires std::same_as<std::remove_const_t<C>, TrackingConfig>
 void visit_fields(C& c, V&& v) {
   v("noise", c.noise);
   v("attitude_aiding", c.attitude_aiding);

@@ -65,8 +65,7 @@ std::vector<std::string> violations(const fs::path& root, const Rules& rules) {
         for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
         out.push_back(fs::relative(entry.path(), root).string() + ":" + std::to_string(n) +
                       ": module '" + module + "' includes \"" + m[1].str() + "\"; " + module +
-                      " may include: " +
-                      (list.empty() ? "nothing" : list));
+                      " may include: " + (list.empty() ? "nothing" : list));
       }
     }
   }

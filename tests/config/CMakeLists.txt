@@ -1,4 +1,3 @@
-aotrack_add_test(config_sequence_yaml_test SOURCES sequence_yaml_test.cpp LIBS aotrack_config)
 aotrack_add_test(config_camera_yaml_test SOURCES camera_yaml_test.cpp LIBS aotrack_config)
 aotrack_add_test(config_daemon_config_test SOURCES daemon_config_test.cpp LIBS aotrack_config)
 aotrack_add_test(config_algorithm_config_test SOURCES algorithm_config_test.cpp LIBS aotrack_config)

@@ -120,7 +120,8 @@ TEST(AlgorithmConfig, ErrorsNameTheFileTheLineAndTheKey) {
     ASSERT_FALSE(c) << k.yaml;
     for (const std::string& s : k.must_contain) {
       EXPECT_NE(c.error().message.find(s), std::string::npos)
-          << "'" << s << "' not in: " << c.error().message << "\nfor:\n" << k.yaml;
+          << "'" << s << "' not in: " << c.error().message << "\nfor:\n"
+          << k.yaml;
     }
   }
 }
@@ -166,9 +167,8 @@ TEST(AlgorithmConfig, TheReferencePageListsEveryKeyAndMatchesTheCode) {
   ASSERT_TRUE(in) << "docs/configuration.md is missing";
   std::stringstream ss;
   ss << in.rdbuf();
-  EXPECT_EQ(ss.str(), page)
-      << "docs/configuration.md differs from the code: regenerate it with "
-         "`build/bin/aotrack config reference > docs/configuration.md`";
+  EXPECT_EQ(ss.str(), page) << "docs/configuration.md differs from the code: regenerate it with "
+                               "`build/bin/aotrack config reference > docs/configuration.md`";
 }
 
 }  // namespace

@@ -200,18 +200,6 @@ TEST(MetaFeed, DropBeforeKeepsTheBracketingSample) {
   EXPECT_NEAR(f.at(5 * kS + kS / 2).position.alt_m, 5.5, 1e-9);
 }
 
-TEST(MetaFeed, OptionsFromSourceSpecs) {
-  NavSourceSpec n;
-  n.max_gap_s = 2.5;
-  n.altitude_reference = AltitudeReference::kMsl;
-  AttitudeSourceSpec a;
-  a.max_gap_s = 0.02;
-  const auto o = MetaFeedOptions::from(&n, &a);
-  EXPECT_EQ(o.nav_max_gap_ns, 2'500'000'000);
-  EXPECT_EQ(o.attitude_max_gap_ns, 20'000'000);
-  EXPECT_EQ(o.altitude_reference, AltitudeReference::kMsl);
-}
-
 TEST(MetaFeed, ExtremeTimestampsDoNotOverflow) {
   MetaFeed f;
   f.push_nav(nav(std::numeric_limits<std::int64_t>::min(), 0, 0, 0));

@@ -69,14 +69,14 @@ TEST(DifferencingDetector, RefinesANoisyImuRotationFromTheImages) {
   FrameRegistration reg;
   RegistrationParams p;
   const RegistrationResult r =
-      reg.refine(cur, 2, prev, 1, cv::Mat(), cv::Mat(), infinite_homography(scene.camera, R_imu),
-                 scene.camera.K(), cv::Mat(), p);
+      reg.refine({cur, 2, prev, 1}, infinite_homography(scene.camera, R_imu), scene.camera.K(), p);
   const double before = max_corner_error(r.H_imu, H_true, s.width, s.height);
   const double after = max_corner_error(r.H, H_true, s.width, s.height);
-  std::printf("registration: IMU error %.2f px, refined %.3f px (%s%s%s), correlation %.3f, "
-              "standard error %.3f px\n",
-              before, after, r.method.c_str(), r.note.empty() ? "" : "; ", r.note.c_str(),
-              r.correlation, r.uncertainty_px);
+  std::printf(
+      "registration: IMU error %.2f px, refined %.3f px (%s%s%s), correlation %.3f, "
+      "standard error %.3f px\n",
+      before, after, r.method.c_str(), r.note.empty() ? "" : "; ", r.note.c_str(), r.correlation,
+      r.uncertainty_px);
   EXPECT_GT(before, 3.0);
   EXPECT_LT(after, 0.3);
   EXPECT_NE(r.method.find("gn"), std::string::npos);
@@ -107,8 +107,7 @@ TEST(DifferencingDetector, RefinesANoisyImuRotationFromTheImages) {
   // Without refinement the IMU error stays.
   p.method = RefineMethod::kNone;
   const RegistrationResult r0 =
-      reg.refine(cur, 2, prev, 1, cv::Mat(), cv::Mat(), infinite_homography(scene.camera, R_imu),
-                 scene.camera.K(), cv::Mat(), p);
+      reg.refine({cur, 2, prev, 1}, infinite_homography(scene.camera, R_imu), scene.camera.K(), p);
   EXPECT_EQ(r0.method, "imu");
   EXPECT_FALSE(r0.aligned);
   EXPECT_NEAR(max_corner_error(r0.H, H_true, s.width, s.height), before, 1e-9);
@@ -132,9 +131,9 @@ TEST(DifferencingDetector, APhaseCorrelatedShiftOnAWideLensIsRefinedAsARotation)
   const Eigen::Matrix3d H_true = infinite_homography(scene.camera, kTrueR);
   const Eigen::Matrix3d R_imu = test::small_rotation(-0.006, 0.008, 0.0) * kTrueR;
   FrameRegistration reg;
-  const RegistrationResult r = reg.refine(
-      test::finish_frame(b, 2.0, 2), 2, test::finish_frame(a, 2.0, 1), 1, cv::Mat(), cv::Mat(),
-      infinite_homography(scene.camera, R_imu), scene.camera.K(), cv::Mat(), RegistrationParams{});
+  const RegistrationResult r =
+      reg.refine({test::finish_frame(b, 2.0, 2), 2, test::finish_frame(a, 2.0, 1), 1},
+                 infinite_homography(scene.camera, R_imu), scene.camera.K(), RegistrationParams{});
   const double before = max_corner_error(r.H_imu, H_true, s.width, s.height);
   const double after = max_corner_error(r.H, H_true, s.width, s.height);
   std::printf("wide lens: IMU error %.2f px, refined %.3f px (%s), phase shift %.2f %.2f px\n",
@@ -154,10 +153,9 @@ TEST(DifferencingDetector, RejectsARefinementOnAFeaturelessSky) {
   // Only noise and a smooth gradient: nothing to align on, the IMU is kept.
   FrameRegistration reg;
   const Eigen::Matrix3d H_imu = infinite_homography(scene.camera, kImuError * kTrueR);
-  const RegistrationResult r = reg.refine(test::finish_frame(b, 2.0, 2), -1,
-                                          test::finish_frame(a, 2.0, 1), -1, cv::Mat(), cv::Mat(),
-                                          H_imu, scene.camera.K(), cv::Mat(),
-                                          RegistrationParams{});
+  const RegistrationResult r =
+      reg.refine({test::finish_frame(b, 2.0, 2), -1, test::finish_frame(a, 2.0, 1), -1}, H_imu,
+                 scene.camera.K(), RegistrationParams{});
   std::printf("featureless sky: %s; %s\n", r.method.c_str(), r.note.c_str());
   EXPECT_LT(max_corner_error(r.H, H_imu, s.width, s.height), 1.0);
   EXPECT_FALSE(r.note.empty());
@@ -174,9 +172,8 @@ PairResult run_pair(const RotatingScene& scene, double parallax_px,
                     const std::vector<cv::Point2d>& intruders_prev,
                     const std::vector<cv::Point2d>& intruders_cur, double span_px,
                     double contrast_dn, const DifferencingParams& p, unsigned seed,
-                    const Eigen::Matrix3d& imu_error = kImuError,
-                    cv::Mat* cur_flare_mask = nullptr, cv::Mat* prev_flare_mask = nullptr,
-                    bool draw_flares = false) {
+                    const Eigen::Matrix3d& imu_error = kImuError, cv::Mat* cur_flare_mask = nullptr,
+                    cv::Mat* prev_flare_mask = nullptr, bool draw_flares = false) {
   cv::Mat a, b, sky_a, sky_b;
   scene.view(Eigen::Matrix3d::Identity(), 0.0, a, sky_a);
   scene.view(kTrueR, parallax_px, b, sky_b);
@@ -274,9 +271,10 @@ TEST(DifferencingDetector, TerrainParallaxDoesNotFloodTheDetections) {
     }
     false_tol1[parallax] = count_far_from(r1.dets, cur, 5.0);
     found_tol1[parallax] = f1;
-    std::printf("parallax %.0f px: tolerance 1 px: %d/3 intruders, %d false; tolerance 0: %d/3, "
-                "%d false\n",
-                parallax, f1, false_tol1[parallax], f0, count_far_from(r0.dets, cur, 5.0));
+    std::printf(
+        "parallax %.0f px: tolerance 1 px: %d/3 intruders, %d false; tolerance 0: %d/3, "
+        "%d false\n",
+        parallax, f1, false_tol1[parallax], f0, count_far_from(r0.dets, cur, 5.0));
   }
   // No flood at any parallax; the price is sensitivity against strongly textured ground as the
   // parallax grows beyond the tolerance (the thresholds rise with the difference noise).
@@ -307,9 +305,8 @@ TEST(DifferencingDetector, FlareFillRemovesFlaresThatMoveWithTheAttitude) {
   const std::vector<cv::Point2d>& prev = f.prev;
   cv::Mat cur_mask;
   cv::Mat prev_mask;
-  const PairResult off =
-      run_pair(scene, 0, prev, cur, 5, 40, DifferencingParams{}, 50, kImuError, nullptr, nullptr,
-               true);
+  const PairResult off = run_pair(scene, 0, prev, cur, 5, 40, DifferencingParams{}, 50, kImuError,
+                                  nullptr, nullptr, true);
   const PairResult on = run_pair(scene, 0, prev, cur, 5, 40, DifferencingParams{}, 50, kImuError,
                                  &cur_mask, &prev_mask, true);
   const int false_off = count_far_from(off.dets, cur, 5.0);
@@ -386,8 +383,7 @@ TEST(DifferencingDetector, DetectionRateAgainstRangeForACrossingIntruder) {
         prev.emplace_back(q.x(), q.y());
       }
       const PairResult r = run_pair(scene, 0, prev, cur, test::span_px_at(range),
-                                    test::contrast_at(range, 60.0), DifferencingParams{},
-                                    200 + f);
+                                    test::contrast_at(range, 60.0), DifferencingParams{}, 200 + f);
       const double radius = std::max(4.0, 0.6 * test::span_px_at(range));
       for (const auto& c : cur) {
         hits += found(r.dets, c, radius) ? 1 : 0;

@@ -6,9 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include "../app/run_command.h"
-#include "config/sequence_yaml.h"
 #include "core/geodesy.h"
-#include "core/sequence_writer.h"
+#include "sequence/sequence_writer.h"
+#include "sequence/sequence_yaml.h"
 #include "tracking/track_json.h"
 
 namespace aotrack {
@@ -21,7 +21,7 @@ constexpr core::UtcNs kT0 = 1'700'000'000LL * core::kNsPerSecond;
 fs::path make_sequence() {
   const fs::path dir = fs::path(::testing::TempDir()) / "aotrack_eval_cli_seq";
   fs::remove_all(dir);
-  core::SequenceDescription d;
+  sequence::SequenceDescription d;
   d.name = "eval_cli";
   d.start_utc = kT0;
   core::CameraSpec cam;
@@ -31,25 +31,25 @@ fs::path make_sequence() {
   f.path = "frames/cam";
   cam.frames = f;
   d.cameras.push_back(cam);
-  d.truth = core::standard_truth_paths();
-  auto w = core::SequenceWriter::create(dir, d);
+  d.truth = sequence::standard_truth_paths();
+  auto w = sequence::SequenceWriter::create(dir, d);
   EXPECT_TRUE(w.ok());
   const core::LocalNed ned(core::Geodetic::from_deg(47, 8, 1500));
   const cv::Mat image(24, 32, CV_8UC1, cv::Scalar(100));
   for (int k = 0; k < 40; ++k) {
     const core::UtcNs t = kT0 + k * 100'000'000LL;
     EXPECT_TRUE((*w)->write_frame("cam", k, t, image).ok());
-    core::OwnshipTruthRow o;
+    sequence::OwnshipTruthRow o;
     o.utc_ns = t;
     o.position = ned.origin();
     EXPECT_TRUE((*w)->write_ownship_truth(o).ok());
-    core::IntruderTruthRow r;
+    sequence::IntruderTruthRow r;
     r.utc_ns = t;
     r.id = "A";
     r.position = ned.geodetic_from_ned({2000.0 - 5.0 * k, 0, 0});
     r.wingspan_m = 10;
     EXPECT_TRUE((*w)->write_intruder_truth(r).ok());
-    core::VisibilityTruthRow v;
+    sequence::VisibilityTruthRow v;
     v.frame_index = k;
     v.camera = "cam";
     v.utc_ns = t;
@@ -59,7 +59,8 @@ fs::path make_sequence() {
     EXPECT_TRUE((*w)->write_visibility_truth(v).ok());
   }
   EXPECT_TRUE((*w)->close().ok());
-  EXPECT_TRUE(config::save_sequence_yaml((*w)->written_description(), dir / "sequence.yaml").ok());
+  EXPECT_TRUE(
+      sequence::save_sequence_yaml((*w)->written_description(), dir / "sequence.yaml").ok());
   return dir;
 }
 

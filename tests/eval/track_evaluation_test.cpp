@@ -23,17 +23,17 @@ struct Scene {
     for (int k = 0; k < kFrames; ++k) {
       const core::UtcNs t = kT0 + k * 100'000'000LL;
       in.frames.push_back({k, t});
-      core::OwnshipTruthRow o;
+      sequence::OwnshipTruthRow o;
       o.utc_ns = t;
       o.position = ned.origin();
       in.ownship.push_back(o);
-      core::IntruderTruthRow r;
+      sequence::IntruderTruthRow r;
       r.utc_ns = t;
       r.id = "A";
       r.position = ned.geodetic_from_ned(intruder_ned(k));
       r.wingspan_m = 10;
       in.intruders.push_back(r);
-      core::VisibilityTruthRow v;
+      sequence::VisibilityTruthRow v;
       v.frame_index = k;
       v.camera = "cam";
       v.utc_ns = t;
@@ -41,7 +41,7 @@ struct Scene {
       v.in_view = true;
       v.range_m = intruder_ned(k).norm();
       in.visibility.push_back(v);
-      core::FlareGhostTruthRow g;
+      sequence::FlareGhostTruthRow g;
       g.frame_index = k;
       g.camera = "cam";
       g.centre_px = {100, 100};

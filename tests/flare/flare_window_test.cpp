@@ -132,7 +132,7 @@ TEST(FlareMask, ContainsAndRendersItsDiscs) {
   EXPECT_FALSE(mask.contains({20.0, 15.2}));
   EXPECT_TRUE(mask.contains({52.0, 31.0}));
   cv::Mat out;
-  mask.render(out);
+  render_flare_mask(mask, out);
   ASSERT_EQ(out.type(), CV_8UC1);
   ASSERT_EQ(out.size(), cv::Size(64, 48));
   int disagree = 0;

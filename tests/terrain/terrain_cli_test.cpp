@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 
-#include "core/frame_image.h"
+#include "sequence/frame_image.h"
 #include "tests/app/run_command.h"
 #include "tests/terrain/dem_fixtures.h"
 
@@ -80,7 +80,7 @@ TEST(SkyMaskCli, WritesTheMaskFromAPinholeOrACameraFile) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j.at("horizon_source").get<std::string>(), "dtm");
-  auto m = core::read_frame_image(out);
+  auto m = sequence::read_frame_image(out);
   ASSERT_TRUE(m) << m.error().message;
   EXPECT_EQ(m->cols, 320);
   EXPECT_EQ(m->rows, 240);

@@ -105,7 +105,7 @@ Outcome run(const TrackingConfig& cfg, const core::CameraModel& cam,
 }
 
 auto no_flare = [](int, const core::FrameMeta&) {
-  return std::shared_ptr<const flare::FlareResult>();
+  return std::shared_ptr<const core::FlareObservation>();
 };
 
 // ---------------------------------------------------------------- dirt on the lens
@@ -193,13 +193,12 @@ struct FlareScene {
   Eigen::Vector2d ghost(const core::FrameMeta& m, double mk) const {
     return c() + mk * (sun_px(m) - c());
   }
-  std::shared_ptr<const flare::FlareResult> result(
-      const core::FrameMeta& m, std::vector<flare::FlareMask::Disc> discs = {}) const {
-    auto f = std::make_shared<flare::FlareResult>();
+  std::shared_ptr<const core::FlareObservation> result(
+      const core::FrameMeta& m, std::vector<core::FlareMask::Disc> discs = {}) const {
+    auto f = std::make_shared<core::FlareObservation>();
     f->principal_point_px = c();
     f->sun_px = sun_px(m);
     f->alpha_rad = core::alpha_of_pixel(*f->sun_px, c().x(), c().y());
-    f->method = flare::FlareMethod::kSun;
     f->mask.width = cam.intrinsics().width;
     f->mask.height = cam.intrinsics().height;
     f->mask.discs = std::move(discs);
@@ -299,7 +298,7 @@ TEST(FlareFilter, MeasurementsInTheFlareMaskRejectTheTrackAndStartNone) {
       TrackingConfig{}, s.cam, level,
       [&](int, const core::FrameMeta&) -> std::optional<Eigen::Vector2d> { return ghost; },
       [&](int k, const core::FrameMeta& m) {
-        std::vector<flare::FlareMask::Disc> discs;
+        std::vector<core::FlareMask::Disc> discs;
         if (k >= 8) discs.push_back({ghost, 15.0});
         return s.result(m, discs);
       });

@@ -2,7 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include "flare/flare_result.h"
+#include "core/flare_observation.h"
 #include "scene.h"
 #include "tracking/bearing.h"
 #include "tracking/measurement_noise.h"
@@ -68,7 +68,7 @@ TEST(Fusion, ADetectionWhoseBoxReachesAFlareDiscIsMaskedOnlyItsCentreCountsAsIns
   CameraDetections c;
   c.camera_id = "cam0";
   c.camera = cam;
-  auto flare = std::make_shared<flare::FlareResult>();
+  auto flare = std::make_shared<core::FlareObservation>();
   flare->mask.width = cam.intrinsics().width;
   flare->mask.height = cam.intrinsics().height;
   flare->mask.discs = {{Eigen::Vector2d(400.0, 300.0), 7.0}};

@@ -74,7 +74,7 @@ inline Eigen::Vector2d pixel_of(const core::CameraModel& cam, const core::FrameM
 inline TrackerInput frame_input(std::int64_t index, const core::FrameMeta& meta,
                                 const core::CameraModel& cam,
                                 std::vector<core::Detection> detections,
-                                std::shared_ptr<const flare::FlareResult> flare = nullptr,
+                                std::shared_ptr<const core::FlareObservation> flare = nullptr,
                                 const std::string& camera_id = "cam0") {
   TrackerInput in;
   in.frame_index = index;

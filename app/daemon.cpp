@@ -1,0 +1,394 @@
+#include "app/daemon.h"
+
+#include <spdlog/spdlog.h>
+
+#include <algorithm>
+#include <chrono>
+
+#include "app/live_source.h"
+#include "core/angles.h"
+#include "core/time.h"
+#include "sequence/sequence.h"
+
+namespace aotrack::app {
+namespace {
+
+// The frames' description for a live source: the configured camera (the first of the
+// config's cameras) and the config's DTM, as a sequence without frame tables.
+sequence::LoadedSequence live_description(const config::DaemonConfig& cfg) {
+  sequence::LoadedSequence seq;
+  seq.dir = cfg.file.parent_path();
+  seq.description.name = "live";
+  seq.description.cameras.push_back(cfg.cameras.front().spec);
+  if (cfg.dtm) seq.description.dtm = *cfg.dtm;
+  return seq;
+}
+
+spdlog::level::level_enum level_of(const std::string& s) { return spdlog::level::from_str(s); }
+
+}  // namespace
+
+Daemon::Daemon(const DaemonOptions& options, SignalWatcher& signals)
+    : opt_(options),
+      cfg_(opt_.config),
+      signals_(signals),
+      live_(cfg_.source->kind != config::SourceKind::kReplay),
+      last_watchdog_(std::chrono::steady_clock::now()) {}
+
+Daemon::~Daemon() = default;
+
+core::Result<std::unique_ptr<Daemon>> Daemon::open(const DaemonOptions& options,
+                                                   SignalWatcher& signals) {
+  std::unique_ptr<Daemon> d(new Daemon(options, signals));
+  if (auto s = d->open_frames(); !s) return s.error();
+  if (auto s = d->open_chain(); !s) return s.error();
+  if (auto s = d->open_meta(); !s) return s.error();
+  if (auto s = d->open_outputs(); !s) return s.error();
+  d->build_pipeline();
+  d->start_status();
+  return d;
+}
+
+core::Status Daemon::open_frames() {
+  if (live_) {
+    seq_ = live_description(cfg_);
+    return core::ok_status();
+  }
+  auto loaded = sequence::load_sequence(cfg_.source->location);
+  if (!loaded) return loaded.error();
+  seq_ = std::move(*loaded);
+  for (const auto& w : seq_.warnings) spdlog::warn("{}", w.to_string());
+  if (!opt_.camera.empty()) {
+    auto& cams = seq_.description.cameras;
+    cams.erase(std::remove_if(cams.begin(), cams.end(),
+                              [&](const core::CameraSpec& c) { return c.id != opt_.camera; }),
+               cams.end());
+    if (cams.empty()) return core::Error{"--camera: '" + opt_.camera + "' is not in the sequence"};
+  }
+  return core::ok_status();
+}
+
+core::Status Daemon::open_chain() {
+  pipeline::PipelineOptions popt;
+  popt.lens_flare_filter = cfg_.lens_flare_filter;
+  popt.differencing = cfg_.differencing;
+  popt.algorithms = cfg_.algorithms;
+  popt.use_dtm = true;
+  popt.continue_without_unreadable_dtm = true;  // degraded (ellipsoid horizon), not stopped
+  if (opt_.max_frames > 0 && !live_) popt.max_frames = opt_.max_frames;
+  auto chain = live_ ? pipeline::FrameChain::create_live(seq_, popt)
+                     : pipeline::FrameChain::create(seq_, popt);
+  if (!chain) return chain.error();
+  chain_ = std::move(*chain);
+  // A DTM was configured but could not be read: the chain runs on the ellipsoid.
+  dtm_unreadable_ = !seq_.description.dtm.empty() && !chain_->dtm();
+  if (dtm_unreadable_) {
+    spdlog::error("{}; running degraded: ellipsoid horizon for the sky mask and ground filter",
+                  chain_->terrain_description());
+  }
+  // The first-frame costs (buffers, lazy initialisation) now, not on the first deadlines.
+  const auto w0 = std::chrono::steady_clock::now();
+  if (auto w = chain_->warm_up(); !w) return w.error();
+  spdlog::info(
+      "warm-up: {:.0f} ms",
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count());
+  // Paced runs (live, or replay at a real-time speed) recompute the terrain horizon off the
+  // frame path; --speed max keeps the in-place, deterministic horizon of the evaluation.
+  if (live_ || cfg_.source->speed > 0) {
+    horizon_ =
+        std::make_unique<pipeline::HorizonRefresher>(chain_->dtm(), chain_->horizon_options());
+    chain_->set_horizon_source([h = horizon_.get()](const core::Geodetic& g) { return h->at(g); });
+  }
+  const core::CameraSpec& model = seq_.description.cameras.front();
+  if (live_) {
+    auto src = open_live_source(*cfg_.source, cfg_.camera_source, model.intrinsics.width,
+                                model.intrinsics.height);
+    if (!src) return src.error();
+    camera_ = std::move(*src);
+    spdlog::info("camera {}", camera_->describe());
+    return core::ok_status();
+  }
+  sequence::ReplayOptions ropt;
+  if (!opt_.camera.empty()) ropt.camera = opt_.camera;
+  auto sched = sequence::build_replay_schedule(seq_, ropt);
+  if (!sched) return sched.error();
+  schedule_ = std::move(*sched);
+  return core::ok_status();
+}
+
+core::Status Daemon::open_meta() {
+  // The recording's streams (replayed beside the frames), or live UDP inputs.
+  const auto& d = seq_.description;
+  core::MetaFeedOptions mopt =
+      sequence::meta_feed_options(d.nav ? &*d.nav : nullptr, d.attitude ? &*d.attitude : nullptr);
+  // Live: the newest sample is held this long past its time (the next one is not in yet).
+  if (live_) mopt.edge_tolerance_ns = static_cast<std::int64_t>(cfg_.meta.max_age_s * 1e9);
+  meta_ = std::make_unique<pipeline::SharedMetaFeed>(mopt);
+  if (!live_) return core::ok_status();
+  if (cfg_.meta.nmea_port < 0 && cfg_.meta.attitude_port < 0) {
+    spdlog::warn(
+        "no live meta input configured (meta.nmea_udp_port / attitude_udp_port): the "
+        "flare direction is image-only and there is no sky mask");
+    return core::ok_status();
+  }
+  capture::UdpMetaInputConfig ucfg;
+  ucfg.bind_address = cfg_.meta.bind_address;
+  ucfg.nmea_port = cfg_.meta.nmea_port;
+  ucfg.attitude_port = cfg_.meta.attitude_port;
+  capture::UdpMetaInput::Sink sink;
+  sink.nav = [this](const core::NavSample& s) { meta_->push_nav(s); };
+  sink.attitude = [this](const core::AttitudeSample& s) { meta_->push_attitude(s); };
+  sink.error = [this](const std::string& e) {
+    rate_log_.warn("meta", "meta datagram rejected: " + e);
+  };
+  meta_input_ = std::make_unique<capture::UdpMetaInput>(ucfg, sink, clock_);
+  if (auto s = meta_input_->start(); !s) return s.error();
+  spdlog::info("live meta: NMEA on udp {}:{}, attitude on udp {}:{}", ucfg.bind_address,
+               meta_input_->nmea_port(), ucfg.bind_address, meta_input_->attitude_port());
+  return core::ok_status();
+}
+
+core::Status Daemon::open_outputs() {
+  if (auto s = outputs_.open(cfg_.outputs); !s) return s;
+  if (cfg_.outputs.preview_dir) {
+    preview_ =
+        std::make_unique<PreviewWriter>(*cfg_.outputs.preview_dir, cfg_.outputs.preview_every_n);
+    if (auto s = preview_->start(); !s) return s;
+  }
+  return core::ok_status();
+}
+
+runtime::PipelineStages<pipeline::FrameSet> Daemon::stages() {
+  using Frame = runtime::PipelineFrame<pipeline::FrameSet>;
+  runtime::PipelineStages<pipeline::FrameSet> st;
+  st.decode = [this](Frame& f, std::string& err) {
+    auto s = chain_->decode(f.data);
+    if (!s) err = s.error().message;
+    return static_cast<bool>(s);
+  };
+  st.flare = [this](Frame& f) {
+    if (auto s = chain_->prepare(f.data, meta_->at(f.data.utc_ns)); !s) {
+      rate_log_.warn("prepare",
+                     "frame " + std::to_string(f.data.frame_index) + ": " + s.error().message);
+    }
+    last_meta_valid_ = f.data.meta.valid();
+    for (const auto& cf : f.data.cameras) {
+      if (cf.flare) last_flare_method_ = static_cast<int>(cf.flare->method);
+    }
+  };
+  st.detect_morph = [this](Frame& f) {
+    if (auto s = chain_->detect_morph(f.data); !s) rate_log_.warn("morph", s.error().message);
+  };
+  st.detect_diff = [this](Frame& f) {
+    if (auto s = chain_->detect_diff(f.data); !s) rate_log_.warn("diff", s.error().message);
+  };
+  // Fusion of the two detectors and across cameras runs inside the tracker (tracking/fusion.h).
+  st.fuse = [](Frame&) {};
+  st.track = [this](Frame& f) {
+    auto r = chain_->track(f.data);
+    if (!r) {
+      rate_log_.warn("track", r.error().message);
+      return;
+    }
+    on_tracks(f.data, *r);
+  };
+  st.sink = [this](const Frame& f) {
+    const runtime::FrameTicket& t = f.ticket;
+    if (t.fate == runtime::FrameFate::kFailed) {
+      rate_log_.warn("decode", "frame " + std::to_string(t.source_index) + " failed: " + t.failure);
+    } else if (t.fate == runtime::FrameFate::kLate) {
+      spdlog::debug("frame {} late at {}", t.source_index, runtime::stage_name(t.late_at));
+      rate_log_.warn("late", "frame " + std::to_string(t.source_index) + " dropped: late at " +
+                                 runtime::stage_name(t.late_at));
+    }
+  };
+  st.dropped_at_input = [this](const runtime::FrameTicket& t) {
+    rate_log_.warn("input",
+                   "frame " + std::to_string(t.source_index) + " dropped at the input queue");
+  };
+  return st;
+}
+
+void Daemon::on_tracks(const pipeline::FrameSet& set, const tracking::TrackerOutput& out) {
+  outputs_.write(out);
+  if (preview_) preview_->offer(set, out);
+  std::int64_t active = 0, valid = 0;
+  for (const auto& tr : out.tracks) {
+    if (tr.status != tracking::TrackStatus::kDeleted) ++active;
+    if (!tr.valid) continue;
+    ++valid;
+    if (announced_.insert(tr.id).second) {
+      spdlog::info(
+          "track {} valid at frame {} ({}): azimuth {:.2f} deg, elevation {:.2f} deg, camera {}",
+          tr.id, tr.frame_index, core::format_utc(tr.utc_ns), core::rad2deg(tr.azimuth_rad),
+          core::rad2deg(tr.elevation_rad), tr.camera_id);
+    }
+  }
+  active_tracks_ = active;
+  valid_tracks_ = valid;
+  if (out.stats.attitude_valid) {
+    last_attitude_sigma_deg_ = out.stats.attitude_sigma_deg;
+    last_attitude_aided_ = out.stats.attitude_aided ? 1 : 0;
+  }
+}
+
+void Daemon::build_pipeline() {
+  pipeline_config_ = cfg_.pipeline;
+  if (!live_ && cfg_.source->speed == 0) {
+    pipeline_config_.deadline_ns = 60'000'000'000;  // as fast as possible: no deadline to speak of
+  }
+  pipeline_ = std::make_unique<runtime::FramePipeline<pipeline::FrameSet>>(pipeline_config_,
+                                                                           stages(), clock_);
+}
+
+ServiceStatus Daemon::service_status() const {
+  ServiceStatus s;
+  s.state = signals_.stop_requested() ? "stopping" : "running";
+  s.active_tracks = active_tracks_.load();
+  s.valid_tracks = valid_tracks_.load();
+  s.camera_connected = camera_ ? camera_->stats().connected : true;
+  s.meta_fresh = last_meta_valid_.load();
+  s.dtm_available = chain_->dtm() != nullptr;
+  if (const int m = last_flare_method_.load(); m >= 0) {
+    s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));
+  }
+  if (const int aided = last_attitude_aided_.load(); aided >= 0) {
+    s.attitude_aided = aided == 1;
+    s.attitude_sigma_deg = last_attitude_sigma_deg_.load();
+  }
+  if (camera_) {
+    const capture::SourceStats cs = camera_->stats();
+    s.camera = CameraCounters{cs.frames, cs.lost, cs.errors, cs.reconnects,
+                              live_counters_.size_mismatch.load()};
+    if (!cs.connected) s.faults.push_back("camera disconnected; reconnecting");
+  }
+  if (meta_input_) {
+    const auto& mc = meta_input_->counters();
+    s.meta = MetaCounters{mc.datagrams.load(), mc.nav_samples.load(), mc.attitude_samples.load(),
+                          mc.parse_errors.load()};
+  } else if (live_) {
+    s.faults.push_back("no live meta input configured");
+  }
+  if (s.active_tracks >= 0 && !s.meta_fresh && pipeline_->report().completed > 0) {
+    s.faults.push_back("meta missing or stale: image-only flare direction, no sky mask");
+  }
+  if (!s.dtm_available) {
+    s.faults.push_back(dtm_unreadable_ ? chain_->terrain_description()
+                                       : "no DTM: ellipsoid horizon");
+  }
+  if (!s.faults.empty() && s.state == "running") s.state = "degraded";
+  return s;
+}
+
+void Daemon::start_status() {
+  if (cfg_.status.enabled) {
+    server_ = std::make_unique<StatusServer>(
+        StatusServerConfig{cfg_.status.bind_address, cfg_.status.port},
+        [this] { return prometheus_text(pipeline_->report(), service_status()); },
+        [this] { return status_json(pipeline_->report(), service_status()).dump(2); });
+    if (auto p = server_->start(); !p) {
+      spdlog::warn("{}; continuing without the status endpoint", p.error().message);
+      server_.reset();
+    } else {
+      spdlog::info("status on http://{}:{}/metrics and /status", cfg_.status.bind_address, *p);
+    }
+  }
+  notifier_.ready(live_ ? "capturing from " + camera_->describe()
+                        : "replaying " + seq_.description.name);
+}
+
+void Daemon::service_tick() {
+  // SIGHUP: the tunables (config/aotrack.yaml marks them) take effect without a restart.
+  if (signals_.take_reload()) {
+    notifier_.reloading();
+    auto re = config::load_daemon_config(opt_.config_file);
+    if (re) {
+      spdlog::set_level(level_of(re->log_level));
+      chain_->set_lens_flare_filter(opt_.no_flare_filter ? false : re->lens_flare_filter);
+      chain_->set_differencing(re->differencing);
+      if (preview_) preview_->set_every_n(re->outputs.preview_every_n);
+      spdlog::info(
+          "SIGHUP: reloaded {}: log_level {}, lens_flare_filter {}, differencing {}, "
+          "preview_every_n {}; other changes need a restart",
+          opt_.config_file.string(), re->log_level, re->lens_flare_filter && !opt_.no_flare_filter,
+          re->differencing, re->outputs.preview_every_n);
+      config::DaemonConfig untuned = *re;  // the file's other keys, against those at start
+      untuned.log_level = opt_.file_config.log_level;
+      untuned.lens_flare_filter = opt_.file_config.lens_flare_filter;
+      untuned.differencing = opt_.file_config.differencing;
+      untuned.outputs.preview_every_n = opt_.file_config.outputs.preview_every_n;
+      if (config::daemon_config_yaml(untuned) != config::daemon_config_yaml(opt_.file_config)) {
+        spdlog::warn(
+            "SIGHUP: {} also changes keys that need a restart (cameras, source, "
+            "camera_source, pipeline, meta, dtm, outputs other than preview_every_n, "
+            "status, flare, detectors, fusion, tracking); not applied",
+            opt_.config_file.string());
+      }
+    } else {
+      spdlog::error("SIGHUP: {} not reloaded: {}", opt_.config_file.string(), re.error().message);
+    }
+    notifier_.ready();
+  }
+  if (notifier_.watchdog_interval() &&
+      std::chrono::steady_clock::now() - last_watchdog_ > *notifier_.watchdog_interval()) {
+    notifier_.watchdog();
+    last_watchdog_ = std::chrono::steady_clock::now();
+  }
+}
+
+const FeedResult& Daemon::serve() {
+  FeedContext ctx{*pipeline_,
+                  *chain_,
+                  *meta_,
+                  clock_,
+                  rate_log_,
+                  [this] { return signals_.stop_requested(); },
+                  [this] { service_tick(); },
+                  opt_.max_frames};
+  if (live_) {
+    const core::CameraSpec& model = seq_.description.cameras.front();
+    LiveFeedOptions lopt;
+    lopt.width = model.intrinsics.width;
+    lopt.height = model.intrinsics.height;
+    fed_ = feed_live(ctx, *camera_, lopt, live_counters_);
+  } else {
+    ReplayFeedOptions ropts;
+    ropts.speed = cfg_.source->speed;
+    ropts.input_queue_capacity = pipeline_config_.input_queue_capacity;
+    ropts.lead_camera = seq_.description.cameras[0].id;
+    fed_ = feed_replay(ctx, seq_, std::move(schedule_), ropts);
+  }
+  notifier_.stopping();
+  pipeline_->drain();
+  outputs_.flush();
+  if (meta_input_) meta_input_->stop();
+  if (preview_) preview_->stop();
+  if (server_) server_->stop();
+  return fed_;
+}
+
+nlohmann::json Daemon::summary() const {
+  nlohmann::json summary = status_json(pipeline_->report(), service_status());
+  summary["sequence"] = seq_.description.name;
+  summary["source"] = opt_.source_text.empty() ? cfg_.source->location : opt_.source_text;
+  summary["stopped_early"] = fed_.stopped_early;
+  if (!live_) summary["speed"] = cfg_.source->speed;
+  summary["track_lines"] = outputs_.lines();
+  summary["terrain"] = chain_->terrain_description();
+  if (preview_) {
+    summary["preview"] = {{"dir", cfg_.outputs.preview_dir->string()},
+                          {"written", preview_->written()},
+                          {"skipped_busy", preview_->skipped_busy()},
+                          {"errors", preview_->errors()}};
+  }
+  if (horizon_) {
+    summary["horizon"] = {{"recomputations", horizon_->recomputations()},
+                          {"stale_served", horizon_->stale_served()},
+                          {"failures", horizon_->failures()}};
+  }
+  if (live_) summary["clock_replaced"] = live_counters_.clock_replaced.load();
+  if (!fed_.failure.empty()) summary["failure"] = fed_.failure;
+  return summary;
+}
+
+}  // namespace aotrack::app
