@@ -1,6 +1,6 @@
 // Renderer speed: one camera frame of the simulator at 1024x768 and at the nose pod's 8 MP
 // (3296x2472), flat ground and the Swiss DEM, with clouds, the sun and its flare in view and one
-// intruder. Targets (issue 4): <= 0.1 s at 1024x768, <= 2 s at 8 MP on the 2-core machine.
+// intruder, against the simulator's targets (docs/simulator.md).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>

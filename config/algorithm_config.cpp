@@ -183,7 +183,7 @@ core::Status read_section(const YamlMap& root, const std::string& key, T& value,
 core::Status located(const std::vector<std::string>& problems, const std::string& section,
                      const YamlMap& root, const std::map<std::string, YAML::Node>& nodes) {
   if (problems.empty()) return core::ok_status();
-  std::string message;
+  std::vector<std::string> messages;
   for (const std::string& p : problems) {
     const std::size_t end = p.find_first_of(": ");
     const std::string key = p.substr(0, end);
@@ -202,9 +202,9 @@ core::Status located(const std::vector<std::string>& problems, const std::string
       if (dot == std::string::npos) break;
       k.resize(dot);
     }
-    message += (message.empty() ? "" : "\n") + yaml_error(root.file(), at, path, text).message;
+    messages.push_back(yaml_error(root.file(), at, path, text).message);
   }
-  return core::Error{message};
+  return core::Error{core::join_messages(messages, "\n")};
 }
 
 }  // namespace
@@ -237,13 +237,13 @@ core::Status read_algorithm_sections(const YamlMap& root, AlgorithmConfig& out) 
 
 core::Result<AlgorithmConfig> parse_algorithm_config(const std::string& text,
                                                      const std::string& name) {
-  AOTRACK_CFG_TRY(doc, parse_yaml_text(text, name));
+  AOTRACK_TRY(doc, parse_yaml_text(text, name));
   YamlMap root(doc, name, "");
   if (doc.IsNull()) return AlgorithmConfig{};  // an empty file: every default
-  AOTRACK_CFG_CHECK(root.require_map());
+  AOTRACK_CHECK(root.require_map());
   AlgorithmConfig c;
-  AOTRACK_CFG_CHECK(read_algorithm_sections(root, c));
-  AOTRACK_CFG_CHECK(root.finish());
+  AOTRACK_CHECK(read_algorithm_sections(root, c));
+  AOTRACK_CHECK(root.finish());
   return c;
 }
 

@@ -45,9 +45,9 @@ core::Result<double> parse_speed(const std::string& text) {
 
 core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const std::string& name,
                                                const std::filesystem::path& base_dir) {
-  AOTRACK_CFG_TRY(doc, parse_yaml_text(text, name));
+  AOTRACK_TRY(doc, parse_yaml_text(text, name));
   YamlMap root(doc, name, "");
-  AOTRACK_CFG_CHECK(root.require_map());
+  AOTRACK_CHECK(root.require_map());
   DaemonConfig c;
   c.file = name;
 
@@ -58,11 +58,11 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
   }
   for (std::size_t i = 0; i < cams.size(); ++i) {
     YamlMap m(cams[i], name, "cameras[" + std::to_string(i) + "]");
-    AOTRACK_CFG_CHECK(m.require_map());
+    AOTRACK_CHECK(m.require_map());
     DaemonCamera cam;
-    AOTRACK_CFG_TRY(id, m.text("id"));
-    AOTRACK_CFG_TRY(file, m.text("file"));
-    AOTRACK_CFG_CHECK(m.finish());
+    AOTRACK_TRY(id, m.text("id"));
+    AOTRACK_TRY(file, m.text("file"));
+    AOTRACK_CHECK(m.finish());
     cam.id = id;
     cam.file = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
                                                           : base_dir / file;
@@ -76,13 +76,13 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     c.cameras.push_back(std::move(cam));
   }
 
-  AOTRACK_CFG_TRY(source, root.opt_text("source"));
+  AOTRACK_TRY(source, root.opt_text("source"));
   if (source) {
     auto s = parse_source(*source);
     if (!s) return root.error("source", s.error().message);
     c.source = *s;
   }
-  AOTRACK_CFG_TRY(speed, root.opt_text("speed"));
+  AOTRACK_TRY(speed, root.opt_text("speed"));
   if (speed) {
     auto v = parse_speed(*speed);
     if (!v) return root.error("speed", v.error().message);
@@ -92,25 +92,25 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
 
   if (root.has("camera_source")) {
     YamlMap m(root.get("camera_source"), name, "camera_source");
-    AOTRACK_CFG_CHECK(m.require_map());
+    AOTRACK_CHECK(m.require_map());
     LiveCameraConfig& lc = c.camera_source;
-    AOTRACK_CFG_TRY(width, m.opt_integer("width", 0, 65535));
-    AOTRACK_CFG_TRY(height, m.opt_integer("height", 0, 65535));
-    AOTRACK_CFG_TRY(roi_x, m.opt_integer("roi_x", 0, 65535));
-    AOTRACK_CFG_TRY(roi_y, m.opt_integer("roi_y", 0, 65535));
-    AOTRACK_CFG_TRY(format, m.opt_choice("pixel_format",
+    AOTRACK_TRY(width, m.opt_integer("width", 0, 65535));
+    AOTRACK_TRY(height, m.opt_integer("height", 0, 65535));
+    AOTRACK_TRY(roi_x, m.opt_integer("roi_x", 0, 65535));
+    AOTRACK_TRY(roi_y, m.opt_integer("roi_y", 0, 65535));
+    AOTRACK_TRY(format, m.opt_choice("pixel_format",
                                          {"auto", "GREY", "Y16", "YUYV", "MJPG", "Mono8", "Mono16"}));
-    AOTRACK_CFG_TRY(rate, m.opt_number("frame_rate_hz", 0.1, 1000));
-    AOTRACK_CFG_TRY(exposure, m.opt_number("exposure_us", 0, 10e6));
-    AOTRACK_CFG_TRY(gain, m.opt_number("gain_db", -100, 100));
-    AOTRACK_CFG_TRY(buffers, m.opt_integer("buffers", 2, 32));
-    AOTRACK_CFG_TRY(reconnect, m.opt_integer("reconnect_ms", 10, 600000));
-    AOTRACK_CFG_TRY(packet, m.opt_integer("packet_size", 0, 9000));
+    AOTRACK_TRY(rate, m.opt_number("frame_rate_hz", 0.1, 1000));
+    AOTRACK_TRY(exposure, m.opt_number("exposure_us", 0, 10e6));
+    AOTRACK_TRY(gain, m.opt_number("gain_db", -100, 100));
+    AOTRACK_TRY(buffers, m.opt_integer("buffers", 2, 32));
+    AOTRACK_TRY(reconnect, m.opt_integer("reconnect_ms", 10, 600000));
+    AOTRACK_TRY(packet, m.opt_integer("packet_size", 0, 9000));
     if (m.has("fake_interface")) {
-      AOTRACK_CFG_TRY(fake, m.boolean("fake_interface"));
+      AOTRACK_TRY(fake, m.boolean("fake_interface"));
       lc.fake_interface = fake;
     }
-    AOTRACK_CFG_CHECK(m.finish());
+    AOTRACK_CHECK(m.finish());
     if (width) lc.width = static_cast<int>(*width);
     if (height) lc.height = static_cast<int>(*height);
     if (roi_x) lc.roi_x = static_cast<int>(*roi_x);
@@ -129,15 +129,15 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
 
   if (root.has("pipeline")) {
     YamlMap p(root.get("pipeline"), name, "pipeline");
-    AOTRACK_CFG_CHECK(p.require_map());
+    AOTRACK_CHECK(p.require_map());
     runtime::PipelineConfig& pc = c.pipeline;
-    AOTRACK_CFG_TRY(threads, p.opt_integer("threads", 1, 256));
-    AOTRACK_CFG_TRY(in_flight, p.opt_integer("max_in_flight", 1, 64));
-    AOTRACK_CFG_TRY(queue, p.opt_integer("input_queue_capacity", 1, 1024));
-    AOTRACK_CFG_TRY(deadline, p.opt_number("deadline_ms", 1, 60000));
-    AOTRACK_CFG_TRY(slack, p.opt_number("degrade_slack_ms", 0, 60000));
-    AOTRACK_CFG_TRY(policy, p.opt_choice("drop_policy", {"drop_oldest", "drop_newest"}));
-    AOTRACK_CFG_CHECK(p.finish());
+    AOTRACK_TRY(threads, p.opt_integer("threads", 1, 256));
+    AOTRACK_TRY(in_flight, p.opt_integer("max_in_flight", 1, 64));
+    AOTRACK_TRY(queue, p.opt_integer("input_queue_capacity", 1, 1024));
+    AOTRACK_TRY(deadline, p.opt_number("deadline_ms", 1, 60000));
+    AOTRACK_TRY(slack, p.opt_number("degrade_slack_ms", 0, 60000));
+    AOTRACK_TRY(policy, p.opt_choice("drop_policy", {"drop_oldest", "drop_newest"}));
+    AOTRACK_CHECK(p.finish());
     if (threads) pc.threads = static_cast<int>(*threads);
     if (in_flight) pc.max_in_flight = static_cast<int>(*in_flight);
     if (queue) pc.input_queue_capacity = static_cast<int>(*queue);
@@ -154,39 +154,39 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
 
   if (root.has("meta")) {
     YamlMap m(root.get("meta"), name, "meta");
-    AOTRACK_CFG_CHECK(m.require_map());
-    AOTRACK_CFG_TRY(bind, m.opt_text("bind_address"));
-    AOTRACK_CFG_TRY(nmea, m.opt_integer("nmea_udp_port", 1, 65535));
-    AOTRACK_CFG_TRY(att, m.opt_integer("attitude_udp_port", 1, 65535));
-    AOTRACK_CFG_TRY(age, m.opt_number("max_age_s", 0.01, 60));
-    AOTRACK_CFG_CHECK(m.finish());
+    AOTRACK_CHECK(m.require_map());
+    AOTRACK_TRY(bind, m.opt_text("bind_address"));
+    AOTRACK_TRY(nmea, m.opt_integer("nmea_udp_port", 1, 65535));
+    AOTRACK_TRY(att, m.opt_integer("attitude_udp_port", 1, 65535));
+    AOTRACK_TRY(age, m.opt_number("max_age_s", 0.01, 60));
+    AOTRACK_CHECK(m.finish());
     if (bind) c.meta.bind_address = *bind;
     if (nmea) c.meta.nmea_port = static_cast<int>(*nmea);
     if (att) c.meta.attitude_port = static_cast<int>(*att);
     if (age) c.meta.max_age_s = *age;
   }
 
-  AOTRACK_CFG_TRY(dtm, root.opt_text("dtm"));
+  AOTRACK_TRY(dtm, root.opt_text("dtm"));
   if (dtm) {
     c.dtm = std::filesystem::path(*dtm).is_absolute() ? std::filesystem::path(*dtm) : base_dir / *dtm;
   }
   if (root.has("lens_flare_filter")) {
-    AOTRACK_CFG_TRY(lff, root.boolean("lens_flare_filter"));
+    AOTRACK_TRY(lff, root.boolean("lens_flare_filter"));
     c.lens_flare_filter = lff;
   }
   if (root.has("differencing")) {
-    AOTRACK_CFG_TRY(d, root.boolean("differencing"));
+    AOTRACK_TRY(d, root.boolean("differencing"));
     c.differencing = d;
   }
 
   if (root.has("outputs")) {
     YamlMap o(root.get("outputs"), name, "outputs");
-    AOTRACK_CFG_CHECK(o.require_map());
-    AOTRACK_CFG_TRY(tracks, o.opt_text("tracks_file"));
-    AOTRACK_CFG_TRY(udp, o.opt_text("tracks_udp"));
-    AOTRACK_CFG_TRY(preview, o.opt_text("preview_dir"));
-    AOTRACK_CFG_TRY(every, o.opt_integer("preview_every_n", 1, 100000));
-    AOTRACK_CFG_CHECK(o.finish());
+    AOTRACK_CHECK(o.require_map());
+    AOTRACK_TRY(tracks, o.opt_text("tracks_file"));
+    AOTRACK_TRY(udp, o.opt_text("tracks_udp"));
+    AOTRACK_TRY(preview, o.opt_text("preview_dir"));
+    AOTRACK_TRY(every, o.opt_integer("preview_every_n", 1, 100000));
+    AOTRACK_CHECK(o.finish());
     if (tracks) c.outputs.tracks_file = *tracks;
     if (udp) {
       const std::size_t colon = udp->rfind(':');
@@ -201,21 +201,21 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
 
   if (root.has("status")) {
     YamlMap s(root.get("status"), name, "status");
-    AOTRACK_CFG_CHECK(s.require_map());
+    AOTRACK_CHECK(s.require_map());
     if (s.has("enabled")) {
-      AOTRACK_CFG_TRY(en, s.boolean("enabled"));
+      AOTRACK_TRY(en, s.boolean("enabled"));
       c.status.enabled = en;
     }
-    AOTRACK_CFG_TRY(bind, s.opt_text("bind_address"));
-    AOTRACK_CFG_TRY(port, s.opt_integer("port", 0, 65535));
-    AOTRACK_CFG_CHECK(s.finish());
+    AOTRACK_TRY(bind, s.opt_text("bind_address"));
+    AOTRACK_TRY(port, s.opt_integer("port", 0, 65535));
+    AOTRACK_CHECK(s.finish());
     if (bind) c.status.bind_address = *bind;
     if (port) c.status.port = static_cast<int>(*port);
   }
-  AOTRACK_CFG_TRY(level, root.opt_choice("log_level", {"trace", "debug", "info", "warn", "error"}));
+  AOTRACK_TRY(level, root.opt_choice("log_level", {"trace", "debug", "info", "warn", "error"}));
   if (level) c.log_level = *level;
-  AOTRACK_CFG_CHECK(read_algorithm_sections(root, c.algorithms));
-  AOTRACK_CFG_CHECK(root.finish());
+  AOTRACK_CHECK(read_algorithm_sections(root, c.algorithms));
+  AOTRACK_CHECK(root.finish());
   if (const std::string e = c.pipeline.validate(); !e.empty()) {
     return core::Error{name + ": pipeline: " + e};
   }

@@ -17,19 +17,6 @@
 #include "core/result.h"
 #include "core/status.h"
 
-// Early returns for loaders of functions returning a Result: AOTRACK_CFG_TRY(x, expr) binds x to
-// the value of a Result or returns its error; AOTRACK_CFG_CHECK(expr) returns a failed Status.
-#define AOTRACK_CFG_TRY(var, expr)      \
-  auto var##_r = (expr);                \
-  if (!var##_r) return var##_r.error(); \
-  auto var = std::move(*var##_r)
-
-#define AOTRACK_CFG_CHECK(expr) \
-  do {                          \
-    auto s_ = (expr);           \
-    if (!s_) return s_.error(); \
-  } while (0)
-
 namespace aotrack::config {
 
 // 1-based line of a node, 0 when unknown (a null node has no mark).

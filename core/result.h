@@ -5,6 +5,7 @@
 #include <string>
 #include <utility>
 #include <variant>
+#include <vector>
 
 namespace aotrack::core {
 
@@ -38,4 +39,26 @@ class Result {
   std::variant<T, Error> v_;
 };
 
+// Several failures' messages as one: "a; b; c" (or joined by `separator`).
+inline std::string join_messages(const std::vector<std::string>& messages,
+                                 const std::string& separator = "; ") {
+  std::string s;
+  for (std::size_t i = 0; i < messages.size(); ++i) s += (i ? separator : "") + messages[i];
+  return s;
+}
+
 }  // namespace aotrack::core
+
+// Early returns in functions returning a Result or a Status: AOTRACK_TRY(x, expr) binds x to the
+// value of a Result or returns its error; AOTRACK_CHECK(expr) returns the error of a failed
+// Result or Status.
+#define AOTRACK_TRY(var, expr)          \
+  auto var##_r = (expr);                \
+  if (!var##_r) return var##_r.error(); \
+  auto var = std::move(*var##_r)
+
+#define AOTRACK_CHECK(expr)     \
+  do {                          \
+    auto s_ = (expr);           \
+    if (!s_) return s_.error(); \
+  } while (0)

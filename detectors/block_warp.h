@@ -1,7 +1,7 @@
 #pragma once
 // Fast warp of the previous frame into the current one for a near-identity homography.
 //
-// cv::warpPerspective costs ~33 ms per 8 MP frame here (and barely scales with threads). Between
+// cv::warpPerspective is slow on an 8 MP frame and barely scales with threads. Between
 // two frames 0.1 s apart the homography is a translation of a few pixels plus a tiny rotation
 // and perspective change, so the frame is cut into square blocks and each block is shifted by
 // the exact displacement of its centre, with bilinear interpolation at 1/16 px (16-bit integer

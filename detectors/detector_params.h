@@ -12,12 +12,12 @@ namespace aotrack::detectors {
 enum class ElementShape { kRect, kEllipse, kCross, kLinePair };
 
 // A structuring element. Odd sizes only (anchor at the centre). Rectangles are separable and
-// fast (~2 ms per 8 MP pass here); ellipses and crosses are ~6x slower in OpenCV.
+// the fastest; ellipses and crosses are several times slower in OpenCV (docs/results.md).
 // kLinePair is a point-target element for the top-hats (StripMorphology::apply_line_pair): a
 // horizontal line of width_px and a vertical line of height_px, the response being the smaller
 // of the two top-hats, so that strips and edges long in either direction give none. Each line
-// is a sparse table of max/min passes; the pair costs ~0.8 ms more than the rectangle per 8 MP
-// sky frame (docs/results.md).
+// is a sparse table of max/min passes; what the pair costs beyond the rectangle is in
+// docs/results.md.
 struct StructuringElement {
   ElementShape shape = ElementShape::kRect;
   int width_px = 15;   // 3..63, odd
@@ -138,13 +138,10 @@ struct DifferencingParams {
   // Whether the registration leaves the flare masks' pixels out. Off: the registration sees the
   // same pixels with the lens flare filter on as off (its robust weights drop most of a ghost's
   // pixels, which move against the scene like any moving object), so the filter changes
-  // nothing away from its flares. On, the few thousand pixels it removes moved the registration
-  // by a fraction of a pixel, and with it marginal detections far from any flare and the
-  // attitude aiding: in Table I's M at 8 MP three of the intruder's detections at 1.4 km were
-  // lost with the filter on (first track 1303 m against 1348 m without the filter; with this
-  // option off, 1348 m both ways). The price: with the masks left out the registration is
-  // better on a strongly flared frame (G1000 at 8 MP: 75 false tracks with the filter on,
-  // against 95 with this option off; docs/results.md).
+  // nothing away from its flares. On, the pixels it removes move the registration by a fraction
+  // of a pixel, and with it marginal detections far from any flare and the attitude aiding; in
+  // exchange the registration is better on a strongly flared frame. What each setting measured
+  // on Table I: docs/detectors.md and docs/results.md.
   bool register_outside_flares = false;
   // Noise: sigma per tile from the median of |I - I_prev,registered| (so parallax and texture
   // raise it); threshold = max(min_threshold_dn, k_sigma * sigma). With a sky mask, sky and

@@ -22,9 +22,9 @@
 // frame moves more than max_correction_px from H_imu; otherwise `note` says why and H stays at the
 // last accepted stage (at worst H_imu). A phase correlation result only stands if the coarse
 // alignment started from it is accepted. Levels: the fine level is the one whose width is nearest
-// fine_width_px, the coarse level coarse_steps above it. OpenCV's findTransformECC was measured
-// first: ~1 ms per iteration at 206 x 154 px here, an order of magnitude too slow for the 40 ms
-// budget.
+// fine_width_px, the coarse level coarse_steps above it. Written for this, not OpenCV's
+// findTransformECC, which was an order of magnitude too slow for the frame budget
+// (docs/detectors.md).
 //
 // State: the pyramid of the last current frame is kept with its id, so that when the next
 // call's previous frame has that id it is not rebuilt. One FrameRegistration per camera, not

@@ -438,7 +438,7 @@ core::Result<FlareEvalResult> run_flare_evaluation(const FlareEvalOptions& opt) 
      << res.intruder_declared_flare - res.intruder_declared_off_ghost << ")\n";
   for (const auto& h : res.intruder_hits) md << "  - " << h << "\n";
   md << "\n";
-  // Targets of issue 5.
+  // The flare stage's targets (docs/flare.md).
   const auto attitude_ok = [&](const std::string& name) {
     for (const auto& s : res.sweeps) {
       if (s.name != name) continue;

@@ -117,11 +117,11 @@ struct FlareConfig {
   // A declared flare seen in h frames may be missing for up to
   // min(verify_max_missed + h / 2, verify_hold_frames) frames, declared meanwhile where its line
   // puts it: a long-verified faint ghost drops below the threshold for a few frames at a time
-  // (Table I's M: a 5.8 px ghost seen in 24 frames, then not in 4, then again), and a ghost does
-  // not vanish while the sun stays where it is. Each frame held can also hold a mask where the
-  // ghost has gone (the sun behind a cloud) or on a verified piece of clutter: in the lens flare
-  // evaluation 0 / 5 / 10 gave 162 / 259 / 328 declarations off a true ghost of 8318 / 9724 /
-  // 10389. 0..100; below verify_max_missed it is that.
+  // (a faint ghost of a few px seen for tens of frames, then not for a few, then again), and a
+  // ghost does not vanish while the sun stays where it is. Each frame held can also hold a mask
+  // where the ghost has gone (the sun behind a cloud) or on a verified piece of clutter: more
+  // hold, more declarations on true ghosts and more off them (the lens flare evaluation's
+  // figures per setting: docs/flare.md). 0..100; below verify_max_missed it is that.
   int verify_hold_frames = 5;
   bool declare_unverified = false;           // single-frame use: declare line-consistent candidates
 

@@ -25,12 +25,6 @@ namespace {
 
 using SteadyClock = std::chrono::steady_clock;
 
-std::string join(const std::vector<std::string>& v) {
-  std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i) s += (i ? "; " : "") + v[i];
-  return s;
-}
-
 // Everything one camera keeps from frame to frame.
 struct Lane {
   const core::CameraSpec* spec = nullptr;
@@ -104,12 +98,12 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   m.differencing = opt.differencing;
   m.tcfg = opt.algorithms.tracking;
   m.tcfg.flare_filter.enabled = m.tcfg.flare_filter.enabled && opt.lens_flare_filter;
-  if (auto e = m.tcfg.validate(); !e.empty()) return core::Error{"tracking: " + join(e)};
+  if (auto e = m.tcfg.validate(); !e.empty()) return core::Error{"tracking: " + core::join_messages(e)};
   if (auto e = opt.algorithms.detectors.morphological.validate(); !e.empty()) {
-    return core::Error{"morphological detector: " + join(e)};
+    return core::Error{"morphological detector: " + core::join_messages(e)};
   }
   if (auto e = opt.algorithms.detectors.differencing.validate(); !e.empty()) {
-    return core::Error{"differencing detector: " + join(e)};
+    return core::Error{"differencing detector: " + core::join_messages(e)};
   }
   const sequence::SequenceDescription& desc = seq.description;
   if (desc.cameras.empty()) return core::Error{seq.dir.string() + ": the sequence has no camera"};
@@ -377,7 +371,7 @@ core::Status FrameChain::run_detection(FrameSet& set, const core::FrameMeta& met
 
 core::Status FrameChain::detect_diff(FrameSet& set) {
   Impl& m = *impl_;
-  if (!m.differencing.load(std::memory_order_relaxed) || set.skip_differencing ||
+  if (!m.differencing.load(std::memory_order_relaxed) ||
       !set.meta.attitude_valid) {
     return core::ok_status();
   }
@@ -457,6 +451,5 @@ const terrain::HorizonOptions& FrameChain::horizon_options() const {
 void FrameChain::set_lens_flare_filter(bool on) { impl_->lens_flare_filter = on; }
 void FrameChain::set_differencing(bool on) { impl_->differencing = on; }
 
-const PipelineOptions& FrameChain::options() const { return impl_->opt; }
 
 }  // namespace aotrack::pipeline

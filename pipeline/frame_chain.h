@@ -59,7 +59,6 @@ struct FrameSet {
   core::UtcNs utc_ns = 0;
   core::FrameMeta meta;  // set by prepare() from the meta feed
   std::vector<CameraFrame> cameras;
-  bool skip_differencing = false;  // degraded by the runtime
   tracking::TrackerOutput output;  // set by track()
 };
 
@@ -121,7 +120,6 @@ class FrameChain {
 
   const PipelineRunStats& stats() const;  // counts; valid when no step is running
   const std::string& terrain_description() const;
-  const PipelineOptions& options() const;
 
  private:
   struct Impl;

@@ -106,11 +106,6 @@ class RowView {
   const core::CsvRow& r_;
 };
 
-#define AOT_TRY(var, expr)              \
-  auto var##_r = (expr);                \
-  if (!var##_r) return var##_r.error(); \
-  auto var = std::move(*var##_r)
-
 constexpr double kMaxSpeedMps = 1.0e4;
 constexpr double kMaxRateDps = 1.0e5;
 constexpr std::int64_t kMaxIndex = std::int64_t{1} << 50;
@@ -241,8 +236,8 @@ core::Result<CsvTable<Row>> read_table(
 
 core::Result<core::FrameTimestamp> timestamp_row(const RowView& v) {
   core::FrameTimestamp t;
-  AOT_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
   t.frame_index = idx;
   t.utc_ns = utc;
   t.line = v.line();
@@ -259,12 +254,12 @@ core::Result<core::FrameTimestamp> timestamp_row(const RowView& v) {
 
 core::Result<core::NavSample> nav_row(const RowView& v) {
   core::NavSample s;
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
-  AOT_TRY(lat, v.num("lat_deg", -90.0, 90.0));
-  AOT_TRY(lon, v.num("lon_deg", -180.0, 180.0));
-  AOT_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
-  AOT_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
-  AOT_TRY(fix, v.opt_i64("fix", 0, 255));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(lat, v.num("lat_deg", -90.0, 90.0));
+  AOTRACK_TRY(lon, v.num("lon_deg", -180.0, 180.0));
+  AOTRACK_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
+  AOTRACK_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
+  AOTRACK_TRY(fix, v.opt_i64("fix", 0, 255));
   s.utc_ns = utc;
   s.position = core::Geodetic::from_deg(lat, lon, alt);
   s.vel_ned_mps = vel;
@@ -273,11 +268,11 @@ core::Result<core::NavSample> nav_row(const RowView& v) {
 }
 
 core::Result<core::AttitudeSample> attitude_row(const RowView& v) {
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
-  AOT_TRY(roll, v.num("roll_deg", -180.0, 180.0));
-  AOT_TRY(pitch, v.num("pitch_deg", -90.0, 90.0));
-  AOT_TRY(yaw, v.num("yaw_deg", -1.0e6, 1.0e6));
-  AOT_TRY(rates, v.opt_vec3({"p_dps", "q_dps", "r_dps"}, kMaxRateDps, core::deg2rad(1.0)));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(roll, v.num("roll_deg", -180.0, 180.0));
+  AOTRACK_TRY(pitch, v.num("pitch_deg", -90.0, 90.0));
+  AOTRACK_TRY(yaw, v.num("yaw_deg", -1.0e6, 1.0e6));
+  AOTRACK_TRY(rates, v.opt_vec3({"p_dps", "q_dps", "r_dps"}, kMaxRateDps, core::deg2rad(1.0)));
   core::AttitudeSample s = core::AttitudeSample::from_euler(
       utc, core::EulerZYX::from_deg(roll, pitch, core::wrap_180(yaw)));
   s.body_rates_rps = rates;
@@ -286,14 +281,14 @@ core::Result<core::AttitudeSample> attitude_row(const RowView& v) {
 
 core::Result<OwnshipTruthRow> ownship_row(const RowView& v) {
   OwnshipTruthRow r;
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
-  AOT_TRY(lat, v.num("lat_deg", -90.0, 90.0));
-  AOT_TRY(lon, v.num("lon_deg", -180.0, 180.0));
-  AOT_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
-  AOT_TRY(roll, v.num("roll_deg", -180.0, 180.0));
-  AOT_TRY(pitch, v.num("pitch_deg", -90.0, 90.0));
-  AOT_TRY(yaw, v.num("yaw_deg", -1.0e6, 1.0e6));
-  AOT_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(lat, v.num("lat_deg", -90.0, 90.0));
+  AOTRACK_TRY(lon, v.num("lon_deg", -180.0, 180.0));
+  AOTRACK_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
+  AOTRACK_TRY(roll, v.num("roll_deg", -180.0, 180.0));
+  AOTRACK_TRY(pitch, v.num("pitch_deg", -90.0, 90.0));
+  AOTRACK_TRY(yaw, v.num("yaw_deg", -1.0e6, 1.0e6));
+  AOTRACK_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
   r.utc_ns = utc;
   r.position = core::Geodetic::from_deg(lat, lon, alt);
   r.attitude = core::EulerZYX::from_deg(roll, pitch, core::wrap_180(yaw));
@@ -303,13 +298,13 @@ core::Result<OwnshipTruthRow> ownship_row(const RowView& v) {
 
 core::Result<IntruderTruthRow> intruder_row(const RowView& v) {
   IntruderTruthRow r;
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
-  AOT_TRY(id, v.text("id"));
-  AOT_TRY(lat, v.num("lat_deg", -90.0, 90.0));
-  AOT_TRY(lon, v.num("lon_deg", -180.0, 180.0));
-  AOT_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
-  AOT_TRY(span, v.num("wingspan_m", 0.0, 1000.0));
-  AOT_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(id, v.text("id"));
+  AOTRACK_TRY(lat, v.num("lat_deg", -90.0, 90.0));
+  AOTRACK_TRY(lon, v.num("lon_deg", -180.0, 180.0));
+  AOTRACK_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
+  AOTRACK_TRY(span, v.num("wingspan_m", 0.0, 1000.0));
+  AOTRACK_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
   r.utc_ns = utc;
   r.id = id;
   r.position = core::Geodetic::from_deg(lat, lon, alt);
@@ -322,16 +317,16 @@ constexpr double kMaxPx = 1.0e7;
 
 core::Result<FlareTruthRow> flare_row(const RowView& v) {
   FlareTruthRow r;
-  AOT_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
-  AOT_TRY(cam, v.text("camera"));
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
-  AOT_TRY(alpha, v.num("alpha_true_deg", 0.0, 180.0));
-  AOT_TRY(off, v.num("sun_off_axis_deg", 0.0, 180.0));
-  AOT_TRY(in_image, v.boolean("sun_in_image"));
-  AOT_TRY(su, v.opt_num("sun_u_px", -kMaxPx, kMaxPx));
-  AOT_TRY(sv, v.opt_num("sun_v_px", -kMaxPx, kMaxPx));
-  AOT_TRY(n, v.i64("ghost_count", 0, 100000));
-  AOT_TRY(vis, v.opt_num("sun_visible", 0.0, 1.0));
+  AOTRACK_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
+  AOTRACK_TRY(cam, v.text("camera"));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(alpha, v.num("alpha_true_deg", 0.0, 180.0));
+  AOTRACK_TRY(off, v.num("sun_off_axis_deg", 0.0, 180.0));
+  AOTRACK_TRY(in_image, v.boolean("sun_in_image"));
+  AOTRACK_TRY(su, v.opt_num("sun_u_px", -kMaxPx, kMaxPx));
+  AOTRACK_TRY(sv, v.opt_num("sun_v_px", -kMaxPx, kMaxPx));
+  AOTRACK_TRY(n, v.i64("ghost_count", 0, 100000));
+  AOTRACK_TRY(vis, v.opt_num("sun_visible", 0.0, 1.0));
   if (su.has_value() != sv.has_value()) {
     return core::Error{"columns 'sun_u_px', 'sun_v_px': give both or neither"};
   }
@@ -349,14 +344,14 @@ core::Result<FlareTruthRow> flare_row(const RowView& v) {
 
 core::Result<FlareGhostTruthRow> ghost_row(const RowView& v) {
   FlareGhostTruthRow r;
-  AOT_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
-  AOT_TRY(cam, v.text("camera"));
-  AOT_TRY(g, v.i64("ghost", 0, 100000));
-  AOT_TRY(u, v.num("u_px", -kMaxPx, kMaxPx));
-  AOT_TRY(vv, v.num("v_px", -kMaxPx, kMaxPx));
-  AOT_TRY(rad, v.num("radius_px", 0.0, kMaxPx));
-  AOT_TRY(m, v.opt_num("magnification", -1.0e3, 1.0e3));
-  AOT_TRY(inten, v.opt_num("intensity", 0.0, 1.0e3));
+  AOTRACK_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
+  AOTRACK_TRY(cam, v.text("camera"));
+  AOTRACK_TRY(g, v.i64("ghost", 0, 100000));
+  AOTRACK_TRY(u, v.num("u_px", -kMaxPx, kMaxPx));
+  AOTRACK_TRY(vv, v.num("v_px", -kMaxPx, kMaxPx));
+  AOTRACK_TRY(rad, v.num("radius_px", 0.0, kMaxPx));
+  AOTRACK_TRY(m, v.opt_num("magnification", -1.0e3, 1.0e3));
+  AOTRACK_TRY(inten, v.opt_num("intensity", 0.0, 1.0e3));
   r.frame_index = idx;
   r.camera = cam;
   r.ghost = static_cast<int>(g);
@@ -369,16 +364,16 @@ core::Result<FlareGhostTruthRow> ghost_row(const RowView& v) {
 
 core::Result<VisibilityTruthRow> visibility_row(const RowView& v) {
   VisibilityTruthRow r;
-  AOT_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
-  AOT_TRY(cam, v.text("camera"));
-  AOT_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
-  AOT_TRY(id, v.text("intruder_id"));
-  AOT_TRY(u, v.num("u_px", -kMaxPx, kMaxPx));
-  AOT_TRY(vv, v.num("v_px", -kMaxPx, kMaxPx));
-  AOT_TRY(in_view, v.boolean("in_view"));
-  AOT_TRY(range, v.num("range_m", 0.0, 1.0e8));
-  AOT_TRY(occ, v.opt_boolean("occluded"));
-  AOT_TRY(span, v.opt_num("wingspan_px", 0.0, kMaxPx));
+  AOTRACK_TRY(idx, v.i64("frame_index", 0, kMaxIndex));
+  AOTRACK_TRY(cam, v.text("camera"));
+  AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
+  AOTRACK_TRY(id, v.text("intruder_id"));
+  AOTRACK_TRY(u, v.num("u_px", -kMaxPx, kMaxPx));
+  AOTRACK_TRY(vv, v.num("v_px", -kMaxPx, kMaxPx));
+  AOTRACK_TRY(in_view, v.boolean("in_view"));
+  AOTRACK_TRY(range, v.num("range_m", 0.0, 1.0e8));
+  AOTRACK_TRY(occ, v.opt_boolean("occluded"));
+  AOTRACK_TRY(span, v.opt_num("wingspan_px", 0.0, kMaxPx));
   r.frame_index = idx;
   r.camera = cam;
   r.utc_ns = utc;

@@ -20,17 +20,17 @@ namespace fs = std::filesystem;
 core::Result<core::FramesSpec> parse_frames(const YAML::Node& node, const std::string& file,
                                             const std::string& key) {
   config::YamlMap m(node, file, key);
-  AOTRACK_CFG_CHECK(m.require_map());
+  AOTRACK_CHECK(m.require_map());
   m.allow({"type", "path", "timestamps", "pattern"});
   core::FramesSpec f;
-  AOTRACK_CFG_TRY(type, m.choice("type", {"images", "video"}));
+  AOTRACK_TRY(type, m.choice("type", {"images", "video"}));
   f.kind = type == "images" ? core::FramesKind::kImages : core::FramesKind::kVideo;
-  AOTRACK_CFG_TRY(path, m.text("path"));
+  AOTRACK_TRY(path, m.text("path"));
   if (path.empty()) return m.error("path", "expected a non-empty path");
   f.path = path;
-  AOTRACK_CFG_TRY(ts, m.opt_text("timestamps"));
+  AOTRACK_TRY(ts, m.opt_text("timestamps"));
   if (ts) f.timestamps = *ts;
-  AOTRACK_CFG_TRY(pattern, m.opt_text("pattern"));
+  AOTRACK_TRY(pattern, m.opt_text("pattern"));
   if (pattern) {
     if (f.kind != core::FramesKind::kImages) {
       return m.error("pattern", "only for type: images");
@@ -43,7 +43,7 @@ core::Result<core::FramesSpec> parse_frames(const YAML::Node& node, const std::s
     }
     f.pattern = *pattern;
   }
-  AOTRACK_CFG_CHECK(m.finish());
+  AOTRACK_CHECK(m.finish());
   return f;
 }
 
@@ -51,10 +51,10 @@ core::Result<core::CameraSpec> parse_camera_entry(const YAML::Node& node, const 
                                                   const std::string& key,
                                                   const fs::path& base_dir) {
   config::YamlMap m(node, file, key);
-  AOTRACK_CFG_CHECK(m.require_map());
+  AOTRACK_CHECK(m.require_map());
   m.allow({"id", "description", "file", "intrinsics", "mount_deg", "frames"});
   core::CameraSpec c;
-  AOTRACK_CFG_TRY(id, m.text("id"));
+  AOTRACK_TRY(id, m.text("id"));
   if (!core::valid_camera_id(id)) {
     return m.error("id", "expected [A-Za-z0-9_-]+ (at most 64), got '" + id + "'");
   }
@@ -64,7 +64,7 @@ core::Result<core::CameraSpec> parse_camera_entry(const YAML::Node& node, const 
     return m.error("", "give either 'file' (a camera file) or 'intrinsics' and 'mount_deg'");
   }
   if (has_file) {
-    AOTRACK_CFG_TRY(cam_file, m.text("file"));
+    AOTRACK_TRY(cam_file, m.text("file"));
     const fs::path p = sequence::resolve_path(base_dir, cam_file);
     auto loaded = config::load_camera_yaml(p);
     if (!loaded) {
@@ -74,7 +74,7 @@ core::Result<core::CameraSpec> parse_camera_entry(const YAML::Node& node, const 
     c = *loaded;
     c.source_file = cam_file;
   } else {
-    AOTRACK_CFG_TRY(k,
+    AOTRACK_TRY(k,
                     config::parse_intrinsics_node(m.get("intrinsics"), file, m.path("intrinsics")));
     c.intrinsics = k;
     if (!m.has("mount_deg")) {
@@ -85,15 +85,15 @@ core::Result<core::CameraSpec> parse_camera_entry(const YAML::Node& node, const 
   }
   c.id = id;
   if (m.has("mount_deg")) {
-    AOTRACK_CFG_TRY(mount, config::parse_mount_node(m.get("mount_deg"), file, m.path("mount_deg")));
+    AOTRACK_TRY(mount, config::parse_mount_node(m.get("mount_deg"), file, m.path("mount_deg")));
     c.mount = mount;
   }
-  AOTRACK_CFG_TRY(desc, m.opt_text("description"));
+  AOTRACK_TRY(desc, m.opt_text("description"));
   if (desc) c.description = *desc;
   if (!m.has("frames")) return m.error("frames", "missing, expected {type, path}");
-  AOTRACK_CFG_TRY(frames, parse_frames(m.get("frames"), file, m.path("frames")));
+  AOTRACK_TRY(frames, parse_frames(m.get("frames"), file, m.path("frames")));
   c.frames = frames;
-  AOTRACK_CFG_CHECK(m.finish());
+  AOTRACK_CHECK(m.finish());
   return c;
 }
 
@@ -101,19 +101,19 @@ core::Result<sequence::SequenceDescription> sequence_from_root(const YAML::Node&
                                                                const std::string& file,
                                                                const fs::path& base_dir) {
   config::YamlMap m(root, file, "");
-  AOTRACK_CFG_CHECK(m.require_map());
+  AOTRACK_CHECK(m.require_map());
   m.allow({"format_version", "name", "description", "start_utc", "cameras", "nav", "attitude",
            "dtm", "flat_ground_height_m", "truth"});
   sequence::SequenceDescription d;
-  AOTRACK_CFG_TRY(version, m.integer("format_version", sequence::kSequenceFormatVersion,
+  AOTRACK_TRY(version, m.integer("format_version", sequence::kSequenceFormatVersion,
                                      sequence::kSequenceFormatVersion));
   d.format_version = static_cast<int>(version);
-  AOTRACK_CFG_TRY(name, m.text("name"));
+  AOTRACK_TRY(name, m.text("name"));
   if (name.empty()) return m.error("name", "expected a non-empty name");
   d.name = name;
-  AOTRACK_CFG_TRY(desc, m.opt_text("description"));
+  AOTRACK_TRY(desc, m.opt_text("description"));
   d.description = desc.value_or("");
-  AOTRACK_CFG_TRY(start, m.text("start_utc"));
+  AOTRACK_TRY(start, m.text("start_utc"));
   auto t = core::parse_utc(start);
   if (!t) {
     return m.error("start_utc",
@@ -129,7 +129,7 @@ core::Result<sequence::SequenceDescription> sequence_from_root(const YAML::Node&
     std::set<std::string> ids;
     for (std::size_t i = 0; i < cams.size(); ++i) {
       const std::string key = "cameras[" + std::to_string(i) + "]";
-      AOTRACK_CFG_TRY(cam, parse_camera_entry(cams[i], file, key, base_dir));
+      AOTRACK_TRY(cam, parse_camera_entry(cams[i], file, key, base_dir));
       if (!ids.insert(cam.id).second) {
         return config::yaml_error(file, cams[i], key + ".id",
                                   "camera id '" + cam.id + "' appears twice");
@@ -140,42 +140,42 @@ core::Result<sequence::SequenceDescription> sequence_from_root(const YAML::Node&
 
   if (m.has("nav")) {
     config::YamlMap n(m.get("nav"), file, "nav");
-    AOTRACK_CFG_CHECK(n.require_map());
+    AOTRACK_CHECK(n.require_map());
     n.allow({"file", "altitude_reference", "max_gap_s", "description"});
     sequence::NavSourceSpec s;
-    AOTRACK_CFG_TRY(f, n.opt_text("file"));
+    AOTRACK_TRY(f, n.opt_text("file"));
     if (f) s.file = *f;
-    AOTRACK_CFG_TRY(ref, n.choice("altitude_reference", {"ellipsoid", "msl"}));
+    AOTRACK_TRY(ref, n.choice("altitude_reference", {"ellipsoid", "msl"}));
     s.altitude_reference =
         ref == "ellipsoid" ? core::AltitudeReference::kEllipsoid : core::AltitudeReference::kMsl;
-    AOTRACK_CFG_TRY(gap, n.opt_number("max_gap_s", 1e-6, 3600.0));
+    AOTRACK_TRY(gap, n.opt_number("max_gap_s", 1e-6, 3600.0));
     if (gap) s.max_gap_s = *gap;
-    AOTRACK_CFG_TRY(nd, n.opt_text("description"));
+    AOTRACK_TRY(nd, n.opt_text("description"));
     s.description = nd.value_or("");
-    AOTRACK_CFG_CHECK(n.finish());
+    AOTRACK_CHECK(n.finish());
     d.nav = s;
   }
   if (m.has("attitude")) {
     config::YamlMap a(m.get("attitude"), file, "attitude");
-    AOTRACK_CFG_CHECK(a.require_map());
+    AOTRACK_CHECK(a.require_map());
     a.allow({"file", "max_gap_s", "description"});
     sequence::AttitudeSourceSpec s;
-    AOTRACK_CFG_TRY(f, a.opt_text("file"));
+    AOTRACK_TRY(f, a.opt_text("file"));
     if (f) s.file = *f;
-    AOTRACK_CFG_TRY(gap, a.opt_number("max_gap_s", 1e-6, 3600.0));
+    AOTRACK_TRY(gap, a.opt_number("max_gap_s", 1e-6, 3600.0));
     if (gap) s.max_gap_s = *gap;
-    AOTRACK_CFG_TRY(ad, a.opt_text("description"));
+    AOTRACK_TRY(ad, a.opt_text("description"));
     s.description = ad.value_or("");
-    AOTRACK_CFG_CHECK(a.finish());
+    AOTRACK_CHECK(a.finish());
     d.attitude = s;
   }
-  AOTRACK_CFG_TRY(dtm, m.opt_text("dtm"));
+  AOTRACK_TRY(dtm, m.opt_text("dtm"));
   if (dtm) d.dtm = *dtm;
-  AOTRACK_CFG_TRY(ground, m.opt_number("flat_ground_height_m", -500.0, 9000.0));
+  AOTRACK_TRY(ground, m.opt_number("flat_ground_height_m", -500.0, 9000.0));
   d.flat_ground_height_m = ground;
   if (m.has("truth")) {
     config::YamlMap tr(m.get("truth"), file, "truth");
-    AOTRACK_CFG_CHECK(tr.require_map());
+    AOTRACK_CHECK(tr.require_map());
     tr.allow({"ownship", "intruders", "flare", "flare_ghosts", "visibility", "sky_mask"});
     auto path_of = [&](const char* k, fs::path& out) -> core::Status {
       auto v = tr.opt_text(k);
@@ -183,15 +183,15 @@ core::Result<sequence::SequenceDescription> sequence_from_root(const YAML::Node&
       if (*v) out = **v;
       return core::ok_status();
     };
-    AOTRACK_CFG_CHECK(path_of("ownship", d.truth.ownship));
-    AOTRACK_CFG_CHECK(path_of("intruders", d.truth.intruders));
-    AOTRACK_CFG_CHECK(path_of("flare", d.truth.flare));
-    AOTRACK_CFG_CHECK(path_of("flare_ghosts", d.truth.flare_ghosts));
-    AOTRACK_CFG_CHECK(path_of("visibility", d.truth.visibility));
-    AOTRACK_CFG_CHECK(path_of("sky_mask", d.truth.sky_mask));
-    AOTRACK_CFG_CHECK(tr.finish());
+    AOTRACK_CHECK(path_of("ownship", d.truth.ownship));
+    AOTRACK_CHECK(path_of("intruders", d.truth.intruders));
+    AOTRACK_CHECK(path_of("flare", d.truth.flare));
+    AOTRACK_CHECK(path_of("flare_ghosts", d.truth.flare_ghosts));
+    AOTRACK_CHECK(path_of("visibility", d.truth.visibility));
+    AOTRACK_CHECK(path_of("sky_mask", d.truth.sky_mask));
+    AOTRACK_CHECK(tr.finish());
   }
-  AOTRACK_CFG_CHECK(m.finish());
+  AOTRACK_CHECK(m.finish());
   return d;
 }
 
@@ -202,7 +202,7 @@ std::string num(double v) { return core::format_csv_double(v); }
 core::Result<sequence::SequenceDescription> parse_sequence_yaml(const std::string& text,
                                                                 const std::string& name,
                                                                 const fs::path& base_dir) {
-  AOTRACK_CFG_TRY(root, config::parse_yaml_text(text, name));
+  AOTRACK_TRY(root, config::parse_yaml_text(text, name));
   try {
     return sequence_from_root(root, name, base_dir);
   } catch (const YAML::Exception& e) {

@@ -23,15 +23,9 @@
 namespace aotrack::tracking {
 namespace {
 
-std::string join_errors(const std::vector<std::string>& errors) {
-  std::string s = "invalid tracking configuration: ";
-  for (std::size_t i = 0; i < errors.size(); ++i) s += (i ? "; " : "") + errors[i];
-  return s;
-}
-
 const TrackingConfig& validated(const TrackingConfig& config) {
   if (const auto errors = config.validate(); !errors.empty()) {
-    throw std::invalid_argument(join_errors(errors));
+    throw std::invalid_argument("invalid tracking configuration: " + core::join_messages(errors));
   }
   return config;
 }

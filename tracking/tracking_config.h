@@ -42,19 +42,15 @@ struct NoiseConfig {
 struct AttitudeAidingConfig {
   bool enabled = true;
   // Added to each measured rotation's standard error in quadrature, per axis, as an angle:
-  // what its noise-only covariance (~0.03 px) misses: the translation's parallax of clouds and
-  // terrain, lens distortion. On the G1000 sequence (1648 x 1236, 1427 px focal length) a
-  // one-off comparison with the true attitude found 0.2-0.6 px rms per axis, 0.14-0.42 mrad.
-  // An angle, not pixels: the parallax is the same angle at any resolution (as pixels at the
-  // focal length, 0.5 px, the floor halved at 8 MP, and so did the filter's gain: the estimate
-  // followed the registration's parallax about twice as far, 1-3 mrad biased bearings in
-  // Table I at 8 MP) [mrad].
+  // what its noise-only covariance misses: the translation's parallax of clouds and terrain,
+  // lens distortion (its size against the true attitude: docs/tracking.md). An angle, not
+  // pixels: the parallax is the same angle at any resolution, while a floor in pixels shrinks
+  // as an angle with a finer sensor and lets the filter follow the parallax further [mrad].
   double registration_floor_mrad = 0.35;
   // The images' rotation is biased where the scene has parallax: over terrain the ground's flow
-  // from the ownship's translation reads partly as a rotation, the same way frame after frame
-  // (estimated, not measured: a few tenths of a mrad per frame at 60 m/s 1-2 km above the
-  // ground), and a filter that trusts it follows it to a steady error of ~bias / gain (1-3 mrad
-  // biased bearings in Table I at 8 MP). The filter estimates that bias (per body axis, per frame)
+  // from the ownship's translation reads partly as a rotation, the same way frame after frame,
+  // and a filter that trusts it follows it to a steady error of ~bias / gain (biased bearings;
+  // docs/tracking.md). The filter estimates that bias (per body axis, per frame)
   // as a random walk from the source's long-term agreement, as an INS estimates its gyros' bias:
   // its initial sigma and its walk per frame [mrad]. Both 0: no bias estimated.
   double bias_initial_sigma_mrad = 0.5;

@@ -6,3 +6,5 @@ aotrack_add_test(detectors_block_warp_test SOURCES block_warp_test.cpp LIBS aotr
 aotrack_add_test(detectors_differencing_detector_test SOURCES differencing_detector_test.cpp
                  LIBS aotrack_detectors)
 aotrack_add_test(detectors_pool_any_test SOURCES pool_any_test.cpp LIBS aotrack_detectors)
+aotrack_add_test(detectors_frame_registration_test SOURCES frame_registration_test.cpp
+                 LIBS aotrack_detectors)

@@ -1,1 +1,2 @@
 aotrack_add_test(pipeline_horizon_refresher_test SOURCES horizon_refresher_test.cpp LIBS aotrack_pipeline)
+aotrack_add_test(pipeline_frame_chain_test SOURCES frame_chain_test.cpp LIBS aotrack_pipeline aotrack_sim)

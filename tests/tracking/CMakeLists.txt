@@ -3,7 +3,7 @@ aotrack_add_test(tracking_bearing_filter_test SOURCES bearing_filter_test.cpp LI
 aotrack_add_test(tracking_hungarian_test SOURCES hungarian_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_association_test SOURCES association_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_fusion_test SOURCES fusion_test.cpp LIBS aotrack_tracking)
-aotrack_add_test(tracking_lifecycle_test SOURCES lifecycle_test.cpp LIBS aotrack_tracking)
+aotrack_add_test(tracking_tracker_test SOURCES tracker_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_filters_test SOURCES filters_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_track_json_test SOURCES track_json_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_attitude_aiding_test SOURCES attitude_aiding_test.cpp LIBS aotrack_tracking)

@@ -49,7 +49,7 @@ const TrackReport* find(const TrackerOutput& o, std::int64_t id) {
   return nullptr;
 }
 
-TEST(Lifecycle, TentativeConfirmedCoastingDeleted) {
+TEST(Tracker, TentativeConfirmedCoastingDeleted) {
   Tracker tracker(small_config());
   Script s;
   std::vector<TrackerOutput> out;
@@ -83,7 +83,7 @@ TEST(Lifecycle, TentativeConfirmedCoastingDeleted) {
   EXPECT_EQ(find(out[4], id)->hits, 4);
 }
 
-TEST(Lifecycle, TentativeTrackDiesAfterConsecutiveMisses) {
+TEST(Tracker, TentativeTrackDiesAfterConsecutiveMisses) {
   Tracker tracker(small_config());
   Script s;
   ASSERT_TRUE(tracker.process(s.frame(0, true)).ok());
@@ -97,7 +97,7 @@ TEST(Lifecycle, TentativeTrackDiesAfterConsecutiveMisses) {
   EXPECT_TRUE(tracker.tracks().empty());
 }
 
-TEST(Lifecycle, TwoTargetsKeepTheirIdsAndTimeMustIncrease) {
+TEST(Tracker, TwoTargetsKeepTheirIdsAndTimeMustIncrease) {
   Tracker tracker(small_config());
   Script s;
   const Eigen::Vector3d other = ned_from_azel(core::deg2rad(-4.0), core::deg2rad(0.5));
@@ -131,7 +131,7 @@ TEST(Lifecycle, TwoTargetsKeepTheirIdsAndTimeMustIncrease) {
   EXPECT_EQ(tracker.tracks().size(), before);
 }
 
-TEST(Lifecycle, FramesWithoutAttitudeUseNoDetections) {
+TEST(Tracker, FramesWithoutAttitudeUseNoDetections) {
   Tracker tracker(small_config());
   Script s;
   TrackerInput in = s.frame(0, true);
@@ -145,7 +145,7 @@ TEST(Lifecycle, FramesWithoutAttitudeUseNoDetections) {
 // The attitude source jitters by 0.1 deg while the camera and the target stand still; the images'
 // rotation between frames (here exactly none) takes the jitter out of the frame attitude, so the
 // track's bearing follows the target instead of the jitter.
-TEST(Lifecycle, TheImagesRotationTakesTheAttitudeJitterOutOfTheBearings) {
+TEST(Tracker, TheImagesRotationTakesTheAttitudeJitterOutOfTheBearings) {
   const core::CameraModel cam = make_camera();
   const Eigen::Vector3d target = ned_from_azel(core::deg2rad(5.0), core::deg2rad(2.0));
   auto run = [&](bool aiding, int& aided_frames) {
@@ -193,7 +193,7 @@ TEST(Lifecycle, TheImagesRotationTakesTheAttitudeJitterOutOfTheBearings) {
   EXPECT_LT(with, 0.5 * without);
 }
 
-TEST(Lifecycle, InvalidConfigIsRefusedWithTheKey) {
+TEST(Tracker, InvalidConfigIsRefusedWithTheKey) {
   TrackingConfig c;
   c.lifecycle.confirm_m = 9;
   c.lifecycle.confirm_n = 5;
@@ -208,7 +208,7 @@ TEST(Lifecycle, InvalidConfigIsRefusedWithTheKey) {
 // 7 frames, but its innovations are far larger than the noise model's: never confirmed. A target
 // with the model's pixel noise is confirmed at its fifth hit as before; with the test off the
 // clutter is confirmed too.
-TEST(Lifecycle, ClutterWhoseInnovationsDoNotFitTheNoiseModelIsNotConfirmed) {
+TEST(Tracker, ClutterWhoseInnovationsDoNotFitTheNoiseModelIsNotConfirmed) {
   const core::CameraModel cam = make_camera();
   const Eigen::Vector3d spot = ned_from_azel(core::deg2rad(5.0), core::deg2rad(-2.0));
   // 4-6 px apart: inside the gates (with the test off it is confirmed), ~5x the noise model's.
