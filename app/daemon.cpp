@@ -182,8 +182,11 @@ runtime::PipelineStages<pipeline::FrameSet> Daemon::stages() {
   st.detect_diff = [this](Frame& f) {
     if (auto s = chain_->detect_diff(f.data); !s) rate_log_.warn("diff", s.error().message);
   };
-  // Fusion of the two detectors and across cameras runs inside the tracker (tracking/fusion.h).
-  st.fuse = [](Frame&) {};
+  // Both detectors' detections of each camera into objects (tracking/fusion.h); the cross-camera
+  // merge and the NED rays need the image-aided attitude, the tracker's state: in track().
+  st.fuse = [this](Frame& f) {
+    if (auto s = chain_->fuse(f.data); !s) rate_log_.warn("fuse", s.error().message);
+  };
   st.track = [this](Frame& f) {
     auto r = chain_->track(f.data);
     if (!r) {

@@ -18,6 +18,7 @@
 #include "sequence/frame_reader.h"
 #include "terrain/horizon.h"
 #include "terrain/sky_mask.h"
+#include "tracking/fusion.h"
 #include "tracking/tracker.h"
 
 namespace aotrack::pipeline {
@@ -399,28 +400,46 @@ core::Status FrameChain::detect_diff(FrameSet& set) {
   return core::ok_status();
 }
 
-core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
+core::Status FrameChain::fuse(FrameSet& set) {
   Impl& m = *impl_;
   const auto t0 = SteadyClock::now();
-  tracking::TrackerInput in;
-  in.frame_index = set.frame_index;
-  in.utc_ns = set.utc_ns;
-  in.meta = set.meta;
+  set.tracker_cameras.clear();
   for (std::size_t c = 0; c < m.lanes.size(); ++c) {
-    CameraFrame& cf = set.cameras[c];
+    const CameraFrame& cf = set.cameras[c];
     if (!cf.present) continue;
     tracking::CameraDetections cd;
     cd.camera_id = m.lanes[c].spec->id;
     cd.camera = m.lanes[c].model;
     cd.detections = cf.morph;
     cd.detections.insert(cd.detections.end(), cf.diff.begin(), cf.diff.end());
-    if (cf.flare)
+    if (cf.flare) {
       cd.flare = std::make_shared<const core::FlareObservation>(cf.flare->observation());
+    }
     cd.image_rotation = cf.image_rotation;
+    set.tracker_cameras.push_back(std::move(cd));
+  }
+  set.objects = tracking::cluster_detections(set.tracker_cameras, m.tcfg.fusion, m.tcfg.noise);
+  m.add_time("fuse", t0);
+  return core::ok_status();
+}
+
+core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
+  Impl& m = *impl_;
+  if (!set.objects) {
+    if (auto s = fuse(set); !s) return s.error();
+  }
+  const auto t0 = SteadyClock::now();
+  for (const CameraFrame& cf : set.cameras) {
+    if (!cf.present) continue;
     m.st.morph_detections += static_cast<std::int64_t>(cf.morph.size());
     m.st.diff_detections += static_cast<std::int64_t>(cf.diff.size());
-    in.cameras.push_back(std::move(cd));
   }
+  tracking::TrackerInput in;
+  in.frame_index = set.frame_index;
+  in.utc_ns = set.utc_ns;
+  in.meta = set.meta;
+  in.cameras = set.tracker_cameras;
+  in.objects = set.objects;
   auto r = m.tracker->process(in);
   if (!r) return r.error();
   m.st.measurements += r->stats.measurements;

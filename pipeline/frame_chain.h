@@ -2,7 +2,7 @@
 // The per-frame detection chain in stage-sized steps, shared by the sequential evaluation
 // runner and the daemon's pipeline stages (app/run_command.cpp), so both run the same code:
 //
-//   decode  -> prepare (meta, sky mask, flare, previous frame)  -> morph | diff  -> track
+//   decode -> prepare (meta, sky mask, flare, previous frame) -> morph | diff -> fuse -> track
 //
 // One FrameSet is one instant of every camera (frames with the same frame_index).
 //
@@ -14,6 +14,8 @@
 //   - detect_morph() and detect_diff() may run concurrently with each other on the same set
 //     (they write disjoint fields) and each must be called in frame order, one set at a time
 //     (each keeps per-camera scratch buffers).
+//   - fuse() may run concurrently on different frame sets (it reads the chain's cameras and
+//     writes only the set).
 //   - track() in frame order, one set at a time.
 
 #include <filesystem>
@@ -59,6 +61,10 @@ struct FrameSet {
   core::UtcNs utc_ns = 0;
   core::FrameMeta meta;  // set by prepare() from the meta feed
   std::vector<CameraFrame> cameras;
+  // Set by fuse(): every present camera's model, detections of both detectors, flare line and
+  // mask and image rotation, and their per-camera objects (tracking/fusion.h).
+  std::vector<tracking::CameraDetections> tracker_cameras;
+  std::optional<std::vector<tracking::CameraObject>> objects;
   tracking::TrackerOutput output;  // set by track()
 };
 
@@ -87,6 +93,9 @@ class FrameChain {
   core::Status prepare(FrameSet& set, const core::FrameMeta& meta);
   core::Status detect_morph(FrameSet& set);
   core::Status detect_diff(FrameSet& set);
+  // The fusion stage: both detectors' detections of each camera merged into objects with
+  // camera rays and covariances. track() runs it when it has not run.
+  core::Status fuse(FrameSet& set);
   core::Result<tracking::TrackerOutput> track(FrameSet& set);
   // decode, prepare, detect_morph and detect_diff one after another on the calling thread (the
   // evaluation's sequential runs); the first failure is returned.

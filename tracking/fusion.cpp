@@ -42,13 +42,6 @@ class Groups {
   std::vector<std::size_t> parent_;
 };
 
-struct CameraObject {
-  int camera = 0;
-  Eigen::Vector2d pixel{0, 0};
-  Eigen::Vector3d ray_cam{0, 0, 1};
-  Measurement m;  // ray_ned, cov, attributes; views filled later
-};
-
 double combined_score(const std::vector<const core::Detection*>& members) {
   double best[2] = {0.0, 0.0};
   for (const core::Detection* d : members) {
@@ -60,10 +53,9 @@ double combined_score(const std::vector<const core::Detection*>& members) {
 
 }  // namespace
 
-std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& cameras,
-                                         const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
-                                         const NoiseConfig& noise,
-                                         const Eigen::Matrix3d& attitude_cov, FusionStats* stats) {
+std::vector<CameraObject> cluster_detections(const std::vector<CameraDetections>& cameras,
+                                             const FusionConfig& fusion, const NoiseConfig& noise,
+                                             FusionStats* stats) {
   FusionStats local;
   FusionStats& st = stats ? *stats : local;
   st = {};
@@ -109,13 +101,29 @@ std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& ca
         st.rejected_rays += o.m.detection_count;
         continue;
       }
-      const Eigen::Matrix3d R_NC = R_BN.transpose() * cam.camera.R_CB().transpose();
-      o.m.ray_ned = (R_NC * o.ray_cam).normalized();
-      o.m.cov_ned = bearing_covariance_ned(*cov_cam, o.ray_cam, cam.camera, R_BN, attitude_cov);
+      o.cov_cam = *cov_cam;
       objects.push_back(std::move(o));
     }
   }
   st.camera_objects = static_cast<int>(objects.size());
+  return objects;
+}
+
+std::vector<Measurement> measurements_from_objects(std::vector<CameraObject> objects,
+                                                   const std::vector<CameraDetections>& cameras,
+                                                   const Eigen::Matrix3d& R_BN,
+                                                   const FusionConfig& fusion,
+                                                   const Eigen::Matrix3d& attitude_cov,
+                                                   FusionStats* stats) {
+  FusionStats local;
+  FusionStats& st = stats ? *stats : local;
+  st.cross_camera_merges = 0;
+  for (CameraObject& o : objects) {
+    const core::CameraModel& camera = cameras[static_cast<std::size_t>(o.camera)].camera;
+    const Eigen::Matrix3d R_NC = R_BN.transpose() * camera.R_CB().transpose();
+    o.m.ray_ned = (R_NC * o.ray_cam).normalized();
+    o.m.cov_ned = bearing_covariance_ned(o.cov_cam, o.ray_cam, camera, R_BN, attitude_cov);
+  }
 
   // Cross-camera merge: only between objects of different cameras.
   Groups groups(objects.size());
@@ -162,6 +170,14 @@ std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& ca
     out.push_back(std::move(m));
   }
   return out;
+}
+
+std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& cameras,
+                                         const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
+                                         const NoiseConfig& noise,
+                                         const Eigen::Matrix3d& attitude_cov, FusionStats* stats) {
+  return measurements_from_objects(cluster_detections(cameras, fusion, noise, stats), cameras,
+                                   R_BN, fusion, attitude_cov, stats);
 }
 
 }  // namespace aotrack::tracking

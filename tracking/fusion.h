@@ -13,7 +13,10 @@
 //    primary (its ray and covariance are kept), the others are kept as extra views.
 // Each view is tested against its camera's flare mask (when the frame has a flare result): it is
 // masked when its box (half its size about its centroid) reaches into a disc.
-// Pure function of its inputs; thread-safe.
+// Step 1 needs no attitude: cluster_detections() is the pipeline's fusion stage, run on each
+// frame as soon as both detectors are done; measurements_from_objects() is steps 2 and 3, run
+// by the tracker with the image-aided attitude it keeps. fuse_detections() is both.
+// Pure functions of their inputs; thread-safe.
 
 #include <Eigen/Core>
 #include <vector>
@@ -31,8 +34,22 @@ struct FusionStats {
   int cross_camera_merges = 0;  // objects merged in step 3
 };
 
-// R_BN: the frame's attitude (NED -> body); attitude_cov: its covariance about the body axes
-// [rad^2] (tracking/measurement_noise.h).
+// Step 1: every camera's detections as objects with camera rays and covariances (fills
+// detections, rejected_rays and camera_objects of `stats`).
+std::vector<CameraObject> cluster_detections(const std::vector<CameraDetections>& cameras,
+                                             const FusionConfig& fusion, const NoiseConfig& noise,
+                                             FusionStats* stats = nullptr);
+
+// Steps 2 and 3. R_BN: the frame's attitude (NED -> body); attitude_cov: its covariance about
+// the body axes [rad^2] (tracking/measurement_noise.h). Fills cross_camera_merges of `stats`.
+std::vector<Measurement> measurements_from_objects(std::vector<CameraObject> objects,
+                                                   const std::vector<CameraDetections>& cameras,
+                                                   const Eigen::Matrix3d& R_BN,
+                                                   const FusionConfig& fusion,
+                                                   const Eigen::Matrix3d& attitude_cov,
+                                                   FusionStats* stats = nullptr);
+
+// Steps 1 to 3.
 std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& cameras,
                                          const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
                                          const NoiseConfig& noise,

@@ -48,4 +48,16 @@ struct Measurement {
   bool centre_in_flare_mask() const;
 };
 
+// One object in one camera, before the frame's attitude puts it into NED: the fusion stage's
+// merge of both detectors' detections (and fragments of one blob) within cluster_radius_px
+// (tracking/fusion.h), with its camera ray and that ray's covariance from the pixel noise.
+// `m` holds the attributes; its ray_ned, cov_ned and views are set with the attitude.
+struct CameraObject {
+  int camera = 0;  // index into TrackerInput::cameras
+  Eigen::Vector2d pixel{0, 0};
+  Eigen::Vector3d ray_cam{0, 0, 1};
+  Eigen::Matrix3d cov_cam = Eigen::Matrix3d::Zero();  // of ray_cam [rad^2]
+  Measurement m;
+};
+
 }  // namespace aotrack::tracking

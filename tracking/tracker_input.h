@@ -16,6 +16,7 @@
 #include "core/flare_observation.h"
 #include "core/meta_feed.h"
 #include "core/time.h"
+#include "tracking/measurement.h"
 
 namespace aotrack::tracking {
 
@@ -49,6 +50,9 @@ struct TrackerInput {
   // tracks are predicted and no measurement is used. Without nav the ground filter skips it.
   core::FrameMeta meta;
   std::vector<CameraDetections> cameras;
+  // The fusion stage's objects of these cameras' detections (tracking/fusion.h,
+  // cluster_detections); empty: the tracker clusters the detections itself.
+  std::optional<std::vector<CameraObject>> objects;
 };
 
 }  // namespace aotrack::tracking
