@@ -149,13 +149,16 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
       sun = flare::sun_for_frame(m.utc, flare::SunObserver{m.lat_deg, m.lon_deg, m.alt_m}, m.R_BN,
                                  camera);
     }
+    const auto f0 = std::chrono::steady_clock::now();
     auto fr = fd->detect(image, camera, sun, nullptr);
+    const double flare_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - f0).count();
     if (!fr) {
       std::cerr << "aotrack " << name << ": flare: " << fr.error().message << '\n';
       return kExitFailure;
     }
     flare::render_flare_mask(fr->mask, flare_mask);
-    out["flare"] = flare_result_json(*fr);
+    out["flare"] = flare_result_json(*fr, flare_ms);
   }
 
   // Sky region: from the horizon at the pose with meta, else from the image.

@@ -2,6 +2,7 @@
 // attitude the direction comes from the sun; without them from the image (the sun blob when the
 // sun is in the frame, else the sweep). A single image cannot be verified over time, so every
 // candidate on the final line is reported (FlareConfig::declare_unverified).
+#include <chrono>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -71,12 +72,15 @@ int run_flare(const std::string& name, const FlareOptions& o, const CLI::App& cm
   if (o.window_px) cfg.window_width_px = *o.window_px * cfg.reference_width_px / img.cols;
   auto detector = flare::FlareDetector::create(cfg);
   if (!detector) return usage_error(name, detector.error().message);
+  const auto t0 = std::chrono::steady_clock::now();
   auto result = detector->detect(img, camera, sun, nullptr);
+  const double time_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   if (!result) {
     std::cerr << "aotrack " << name << ": " << result.error().message << '\n';
     return kExitFailure;
   }
-  nlohmann::json j = flare_result_json(*result);
+  nlohmann::json j = flare_result_json(*result, time_ms);
   j["image"] = o.image;
   j["image_size"] = {img.cols, img.rows};
   if (sun) {

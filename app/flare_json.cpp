@@ -7,7 +7,7 @@
 
 namespace aotrack::app {
 
-nlohmann::json flare_result_json(const flare::FlareResult& r) {
+nlohmann::json flare_result_json(const flare::FlareResult& r, double time_ms) {
   nlohmann::json j;
   j["alpha_deg"] = core::rad2deg(r.alpha_rad);
   j["alpha_initial_deg"] = core::rad2deg(r.alpha_initial_rad);
@@ -47,7 +47,7 @@ nlohmann::json flare_result_json(const flare::FlareResult& r) {
     }
   }
   j["candidates"] = {{"accepted", accepted}, {"rim_fitted", rim_fitted}, {"rejected", rejected}};
-  j["time_ms"] = r.time_ms;
+  j["time_ms"] = time_ms;
   return j;
 }
 

@@ -12,6 +12,7 @@ namespace aotrack::app {
 // {alpha_deg, alpha_initial_deg, method, converged, iterations, window_width_px,
 //  principal_point: [u, v], sun_px: [u, v] | null, flares: [{x, y, radius, m, confidence,
 //  track_id, frames_seen}], candidates: {accepted, rejected: {reason: count}}, time_ms}
-nlohmann::json flare_result_json(const flare::FlareResult& r);
+// time_ms: what the caller measured the stage to take on this frame.
+nlohmann::json flare_result_json(const flare::FlareResult& r, double time_ms);
 
 }  // namespace aotrack::app

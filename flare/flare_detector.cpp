@@ -1,6 +1,5 @@
 #include "flare/flare_detector.h"
 
-#include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -10,10 +9,6 @@
 namespace aotrack::flare {
 
 namespace {
-
-double elapsed_ms(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::optional<core::Error> check_image(const cv::Mat& image, const core::CameraModel& camera) {
   if (image.empty()) return core::Error{"flare: empty image"};
@@ -58,11 +53,12 @@ int halve_window_region(const cv::Mat& image, const FlareWindow& win, const cv::
           hi = std::max(hi, x);
         }
       }
-      xb = std::max(box.x, (static_cast<int>(std::floor(lo)) - coarsest - box.x) / coarsest *
-                                   coarsest + box.x);
-      xe = std::min(box.x + box.width,
-                    (static_cast<int>(std::ceil(hi)) + 2 * coarsest - box.x) / coarsest *
-                            coarsest + box.x);
+      xb = std::max(
+          box.x,
+          (static_cast<int>(std::floor(lo)) - coarsest - box.x) / coarsest * coarsest + box.x);
+      xe = std::min(
+          box.x + box.width,
+          (static_cast<int>(std::ceil(hi)) + 2 * coarsest - box.x) / coarsest * coarsest + box.x);
       if (xe - xb < coarsest) continue;
     }
     cv::Mat src = image(cv::Rect(xb, yb, xe - xb, ye - yb));
@@ -94,7 +90,6 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
                                                 const core::CameraModel& camera,
                                                 const std::optional<SunInCamera>& sun,
                                                 FlareVerifier* verifier) {
-  const auto t0 = std::chrono::steady_clock::now();
   if (auto err = check_image(image, camera)) return *err;
   const auto& k = camera.intrinsics();
   const Eigen::Vector2d c(k.cx, k.cy);
@@ -113,7 +108,6 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
       r.searched = false;
       r.sun_outside_fov_deg = outside_deg;
       if (verifier != nullptr) verifier->reset();
-      r.time_ms = elapsed_ms(t0);
       return r;
     }
     // A sun image farther than ~20 focal lengths (within ~3 deg of 90 deg off axis) is a poor
@@ -151,7 +145,6 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
   if (r) {
     r->sun_outside_fov_deg = outside_deg;
     r->sun_observed = sun_observed;
-    r->time_ms = elapsed_ms(t0);
   }
   return r;
 }
@@ -343,7 +336,6 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
                                                      const core::CameraModel& camera,
                                                      double alpha0_rad, FlareMethod method,
                                                      const SunHint& sun, FlareVerifier* verifier) {
-  const auto t0 = std::chrono::steady_clock::now();
   if (auto err = check_image(image, camera)) return *err;
   const auto& k = camera.intrinsics();
   FlareResult r = new_result(image, camera, alpha0_rad, method);
@@ -412,7 +404,6 @@ core::Result<FlareResult> FlareDetector::refine_from(const cv::Mat& image,
   for (const auto& f : r.flares) {
     r.mask.discs.push_back({f.centre_px, std::max(f.radius_px, f.mask_radius_px) + margin});
   }
-  r.time_ms = elapsed_ms(t0);
   return r;
 }
 

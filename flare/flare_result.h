@@ -103,7 +103,6 @@ struct FlareResult {
   std::vector<FlareCandidate> candidates;     // last pass's components, with reject reasons
   std::vector<Flare> flares;                  // declared flares
   FlareMask mask;
-  double time_ms = 0.0;  // wall time of the stage for this frame [ms]
 
   // The line and the mask, for the stages after this one.
   core::FlareObservation observation() const;

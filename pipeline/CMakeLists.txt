@@ -8,6 +8,6 @@ add_library(aotrack_pipeline
   sequential_runner.cpp
 )
 target_link_libraries(aotrack_pipeline
-  PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_tracking aotrack_flare aotrack_terrain
-         opencv_core TBB::tbb
+  PUBLIC aotrack_core aotrack_runtime aotrack_config aotrack_sequence aotrack_tracking aotrack_flare
+         aotrack_terrain opencv_core TBB::tbb
   PRIVATE aotrack_capture aotrack_detectors opencv_imgproc spdlog::spdlog aotrack_warnings)

@@ -63,17 +63,11 @@ struct FrameChain::Impl {
   std::atomic<bool> lens_flare_filter{true};
   std::atomic<bool> differencing{true};
   PipelineRunStats st;
-  std::mutex stats_mutex;  // stage times are recorded from concurrent steps
+  runtime::StageTimes times;  // recorded from concurrent steps
   // Frame readers are not thread-safe: one set per thread, opened on first use.
   tbb::enumerable_thread_specific<std::vector<std::unique_ptr<sequence::FrameReader>>> readers;
 
-  void add_time(const char* stage, SteadyClock::time_point t0) {
-    const double ms = std::chrono::duration<double, std::milli>(SteadyClock::now() - t0).count();
-    std::lock_guard<std::mutex> l(stats_mutex);
-    StageTime& t = st.stages[stage];
-    t.total_ms += ms;
-    ++t.calls;
-  }
+  void add_time(const char* stage, SteadyClock::time_point t0) { times.record_since(stage, t0); }
 };
 
 FrameChain::FrameChain(std::unique_ptr<Impl> impl) : impl_(std::move(impl)) {}
@@ -99,7 +93,8 @@ core::Result<std::unique_ptr<FrameChain>> FrameChain::create_chain(
   m.differencing = opt.differencing;
   m.tcfg = opt.algorithms.tracking;
   m.tcfg.flare_filter.enabled = m.tcfg.flare_filter.enabled && opt.lens_flare_filter;
-  if (auto e = m.tcfg.validate(); !e.empty()) return core::Error{"tracking: " + core::join_messages(e)};
+  if (auto e = m.tcfg.validate(); !e.empty())
+    return core::Error{"tracking: " + core::join_messages(e)};
   if (auto e = opt.algorithms.detectors.morphological.validate(); !e.empty()) {
     return core::Error{"morphological detector: " + core::join_messages(e)};
   }
@@ -372,8 +367,7 @@ core::Status FrameChain::run_detection(FrameSet& set, const core::FrameMeta& met
 
 core::Status FrameChain::detect_diff(FrameSet& set) {
   Impl& m = *impl_;
-  if (!m.differencing.load(std::memory_order_relaxed) ||
-      !set.meta.attitude_valid) {
+  if (!m.differencing.load(std::memory_order_relaxed) || !set.meta.attitude_valid) {
     return core::ok_status();
   }
   const auto t0 = SteadyClock::now();
@@ -457,7 +451,10 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
   return r;
 }
 
-const PipelineRunStats& FrameChain::stats() const { return impl_->st; }
+const PipelineRunStats& FrameChain::stats() const {
+  impl_->st.stages = impl_->times.snapshot();
+  return impl_->st;
+}
 const std::string& FrameChain::terrain_description() const { return impl_->st.terrain; }
 void FrameChain::set_horizon_source(HorizonSource source) {
   impl_->horizon_source = std::move(source);
@@ -469,6 +466,5 @@ const terrain::HorizonOptions& FrameChain::horizon_options() const {
 
 void FrameChain::set_lens_flare_filter(bool on) { impl_->lens_flare_filter = on; }
 void FrameChain::set_differencing(bool on) { impl_->differencing = on; }
-
 
 }  // namespace aotrack::pipeline

@@ -23,6 +23,7 @@
 #include <string>
 
 #include "config/algorithm_config.h"
+#include "runtime/stage_times.h"
 #include "core/result.h"
 
 namespace aotrack::pipeline {
@@ -40,11 +41,7 @@ struct PipelineOptions {
   std::optional<std::int64_t> max_frames;  // stop after this many frames
 };
 
-struct StageTime {
-  double total_ms = 0.0;
-  std::int64_t calls = 0;
-  double mean_ms() const { return calls ? total_ms / static_cast<double>(calls) : 0.0; }
-};
+using runtime::StageTime;
 
 struct PipelineRunStats {
   std::int64_t frames = 0;

@@ -176,8 +176,8 @@ std::vector<Measurement> fuse_detections(const std::vector<CameraDetections>& ca
                                          const Eigen::Matrix3d& R_BN, const FusionConfig& fusion,
                                          const NoiseConfig& noise,
                                          const Eigen::Matrix3d& attitude_cov, FusionStats* stats) {
-  return measurements_from_objects(cluster_detections(cameras, fusion, noise, stats), cameras,
-                                   R_BN, fusion, attitude_cov, stats);
+  return measurements_from_objects(cluster_detections(cameras, fusion, noise, stats), cameras, R_BN,
+                                   fusion, attitude_cov, stats);
 }
 
 }  // namespace aotrack::tracking

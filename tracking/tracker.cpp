@@ -145,10 +145,10 @@ void Tracker::fuse(FrameWork& w) {
     st.attitude_aided = att.aided;
     st.attitude_gate_failed = att.gate_failed;
     st.attitude_sigma_deg = core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
-    w.meas = frame.objects ? measurements_from_objects(*frame.objects, frame.cameras, w.R_BN,
-                                                       config_.fusion, att.cov)
-                           : fuse_detections(frame.cameras, w.R_BN, config_.fusion,
-                                             config_.noise, att.cov);
+    w.meas = frame.objects
+                 ? measurements_from_objects(*frame.objects, frame.cameras, w.R_BN, config_.fusion,
+                                             att.cov)
+                 : fuse_detections(frame.cameras, w.R_BN, config_.fusion, config_.noise, att.cov);
   } else {
     aiding_.reset();
   }
