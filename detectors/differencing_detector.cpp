@@ -95,6 +95,45 @@ DifferencingDetector::DifferencingDetector(const DifferencingParams& params) : p
   }
 }
 
+void DifferencingDetector::fill_flares(const DiffFrame& current, const DiffFrame& previous,
+                                       const Eigen::Matrix3d& H, DifferencingReport& report,
+                                       DifferencingState& st) const {
+  const cv::Mat& cur = current.image;
+  const cv::Size size = cur.size();
+  const double total = static_cast<double>(cur.total());
+  if (!current.flare_mask.empty() || !previous.flare_mask.empty()) {
+    st.fill.create(size, CV_8UC1);
+    if (current.flare_mask.empty()) {
+      st.fill.setTo(0);
+    } else {
+      cv::compare(current.flare_mask, 0, st.fill, cv::CMP_NE);
+    }
+    if (!previous.flare_mask.empty()) {
+      block_warp_mask(previous.flare_mask, H, report.warp, st.fill_prev);
+      st.fill.setTo(255, st.fill_prev);
+    }
+    const cv::Rect rows = nonzero_rows(st.fill);
+    if (!rows.empty() && !margin_kernel_.empty()) {
+      const int m = params_.flare_margin_px;
+      const cv::Rect grown = cv::Rect(0, rows.y - m, size.width, rows.height + 2 * m) &
+                             cv::Rect(0, 0, size.width, size.height);
+      // The band holds every flare row plus the margin, so the rows outside it are zero and the
+      // band can be dilated in isolation (fill_prev is free by now and serves as the copy).
+      st.fill_prev.create(size, CV_8UC1);
+      cv::Mat band = st.fill_prev(grown);
+      st.fill(grown).copyTo(band);
+      cv::Mat dst = st.fill(grown);
+      cv::dilate(band, dst, margin_kernel_, cv::Point(-1, -1), 1,
+                 cv::BORDER_CONSTANT | cv::BORDER_ISOLATED, cv::morphologyDefaultBorderValue());
+    }
+    if (!rows.empty()) {
+      cur.copyTo(st.warped, st.fill);
+      st.valid.setTo(0, st.fill);
+      report.flare_filled_fraction = cv::countNonZero(st.fill) / total;
+    }
+  }
+}
+
 core::Result<DifferencingReport> DifferencingDetector::detect(
     const DiffFrame& current, const DiffFrame& previous, const core::CameraModel& camera,
     const Eigen::Matrix3d& R_current_previous, DifferencingState& st,
@@ -129,37 +168,7 @@ core::Result<DifferencingReport> DifferencingDetector::detect(
   block_warp(previous.image, cur, H, report.warp, st.warped, st.valid);
 
   // 2. Flares: fill both frames' flare regions with the same content.
-  if (!current.flare_mask.empty() || !previous.flare_mask.empty()) {
-    st.fill.create(size, CV_8UC1);
-    if (current.flare_mask.empty()) {
-      st.fill.setTo(0);
-    } else {
-      cv::compare(current.flare_mask, 0, st.fill, cv::CMP_NE);
-    }
-    if (!previous.flare_mask.empty()) {
-      block_warp_mask(previous.flare_mask, H, report.warp, st.fill_prev);
-      st.fill.setTo(255, st.fill_prev);
-    }
-    const cv::Rect rows = nonzero_rows(st.fill);
-    if (!rows.empty() && !margin_kernel_.empty()) {
-      const int m = params_.flare_margin_px;
-      const cv::Rect grown = cv::Rect(0, rows.y - m, size.width, rows.height + 2 * m) &
-                             cv::Rect(0, 0, size.width, size.height);
-      // The band holds every flare row plus the margin, so the rows outside it are zero and the
-      // band can be dilated in isolation (fill_prev is free by now and serves as the copy).
-      st.fill_prev.create(size, CV_8UC1);
-      cv::Mat band = st.fill_prev(grown);
-      st.fill(grown).copyTo(band);
-      cv::Mat dst = st.fill(grown);
-      cv::dilate(band, dst, margin_kernel_, cv::Point(-1, -1), 1,
-                 cv::BORDER_CONSTANT | cv::BORDER_ISOLATED, cv::morphologyDefaultBorderValue());
-    }
-    if (!rows.empty()) {
-      cur.copyTo(st.warped, st.fill);
-      st.valid.setTo(0, st.fill);
-      report.flare_filled_fraction = cv::countNonZero(st.fill) / total;
-    }
-  }
+  fill_flares(current, previous, H, report, st);
 
   // 3. Differences, in row bands: one fused pass per band (absolute difference, the min-max
   // responses, their maximum for the response-based noise estimate).

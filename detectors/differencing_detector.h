@@ -115,6 +115,10 @@ class DifferencingDetector {
                                           std::vector<core::Detection>& out) const;
 
  private:
+  // Both frames' flare regions (the previous one warped by H, grown by flare_margin_px) filled
+  // with the current frame's content, so that they difference to nothing.
+  void fill_flares(const DiffFrame& current, const DiffFrame& previous, const Eigen::Matrix3d& H,
+                   DifferencingReport& report, DifferencingState& st) const;
   DifferencingParams params_;
   cv::Mat margin_kernel_;
 };
