@@ -8,6 +8,7 @@ add_library(aotrack_detectors
   morphological_detector.cpp
   infinite_homography.cpp
   block_warp.cpp
+  pool_any.cpp
   frame_registration.cpp
   differencing_detector.cpp
   horizon_estimate.cpp

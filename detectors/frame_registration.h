@@ -38,6 +38,7 @@
 #include <vector>
 
 #include "detectors/detector_params.h"
+#include "detectors/pool_any.h"
 
 namespace aotrack::detectors {
 
@@ -148,11 +149,6 @@ class FrameRegistration {
   cv::Mat scratch8_;
   cv::Mat window_;
 };
-
-// A mask at a pyramid level: a level pixel is 255 when any full-resolution pixel of its
-// 2^level x 2^level block is non-zero (conservative for flare masks). `row` is scratch.
-void pool_any(const cv::Mat& mask, int level, cv::Size size, cv::Mat& out,
-              std::vector<std::uint8_t>& row);
 
 // Full-resolution pixel -> pixel of a cv::pyrDown pyramid level (level pixel i sits on full
 // pixel 2^level i).

@@ -1,4 +1,4 @@
-// pool_any (detectors/frame_registration.h): a mask pooled to a pyramid level, 255 where any
+// pool_any (detectors/pool_any.h): a mask pooled to a pyramid level, 255 where any
 // full-resolution pixel of the level pixel's block is set, against a direct reference, for odd
 // sizes and every level the registration uses.
 #include <gtest/gtest.h>
@@ -6,7 +6,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "detectors/frame_registration.h"
+#include "detectors/pool_any.h"
 
 namespace aotrack::detectors {
 namespace {
