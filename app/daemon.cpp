@@ -35,7 +35,13 @@ Daemon::Daemon(const DaemonOptions& options, SignalWatcher& signals)
       live_(cfg_.source->kind != config::SourceKind::kReplay),
       last_watchdog_(std::chrono::steady_clock::now()) {}
 
-Daemon::~Daemon() = default;
+Daemon::~Daemon() {
+  // The server reads the pipeline's report; the pipeline's stages write the members above it.
+  if (server_) server_->stop();
+  server_.reset();
+  if (pipeline_) pipeline_->drain();
+  pipeline_.reset();
+}
 
 core::Result<std::unique_ptr<Daemon>> Daemon::open(const DaemonOptions& options,
                                                    SignalWatcher& signals) {

@@ -91,9 +91,7 @@ class Daemon {
   TrackOutputs outputs_;
   std::unique_ptr<PreviewWriter> preview_;
   runtime::PipelineConfig pipeline_config_;
-  std::unique_ptr<runtime::FramePipeline<pipeline::FrameSet>> pipeline_;
   SystemdNotifier notifier_;
-  std::unique_ptr<StatusServer> server_;
   LiveFeedCounters live_counters_;
   std::chrono::steady_clock::time_point last_watchdog_;
   FeedResult fed_;
@@ -104,6 +102,10 @@ class Daemon {
   std::atomic<int> last_flare_method_{-1};
   std::atomic<int> last_attitude_aided_{-1};  // -1: no frame with attitude yet
   std::atomic<double> last_attitude_sigma_deg_{0.0};
+  // Last: the pipeline's stages and the status server use everything above, so they are
+  // destroyed (drained, stopped) first; ~Daemon stops them explicitly in that order too.
+  std::unique_ptr<runtime::FramePipeline<pipeline::FrameSet>> pipeline_;
+  std::unique_ptr<StatusServer> server_;
 };
 
 }  // namespace aotrack::app

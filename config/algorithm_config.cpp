@@ -55,9 +55,18 @@ class FieldReader {
   template <class T>
   void operator()(const char* key, T& field) {
     map_.allow({key});
-    if (error_ || !map_.has(key)) return;
+    if (error_) return;
     const YAML::Node n = map_.get(key);
     const std::string path = map_.path(key);
+    if (!n.IsDefined()) return;  // left out: the default
+    if (n.IsNull()) {  // named at its key: an empty value's mark is where the next token is
+      YAML::Node at = n;
+      for (const auto& kv : map_.node()) {
+        if (kv.first.IsScalar() && kv.first.Scalar() == key) at = kv.first;
+      }
+      return fail(
+          yaml_error(map_.file(), at, path, "no value (leave the key out for its default)"));
+    }
     nodes_[path] = n;
     if constexpr (std::is_same_v<T, bool>) {
       auto b = map_.boolean(key);
@@ -70,9 +79,14 @@ class FieldReader {
       field = *v;
     } else if constexpr (std::is_same_v<T, int>) {
       auto v = scalar_integer(n);
-      if (!v || *v < INT_MIN || *v > INT_MAX) {
+      if (!v) {
         return fail(
             yaml_error(map_.file(), n, path, "expected an integer, got " + shown_scalar(n)));
+      }
+      if (*v < INT_MIN || *v > INT_MAX) {
+        return fail(
+            yaml_error(map_.file(), n, path,
+                       "expected an integer in [-2147483648, 2147483647], got " + shown_scalar(n)));
       }
       field = static_cast<int>(*v);
     } else if constexpr (std::is_enum_v<T>) {

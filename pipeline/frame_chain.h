@@ -1,6 +1,6 @@
 #pragma once
 // The per-frame detection chain in stage-sized steps, shared by the sequential evaluation
-// runner and the daemon's pipeline stages (app/run_command.cpp), so both run the same code:
+// runner and the daemon's pipeline stages (app/daemon.cpp), so both run the same code:
 //
 //   decode -> prepare (meta, sky mask, flare, previous frame) -> morph | diff -> fuse -> track
 //

@@ -2,18 +2,19 @@
 // The full detection pipeline over a recorded (or simulated) sequence, one stage after another
 // on the calling thread, frame by frame in order (the daemon's stages without its threads):
 //
-//   frames (capture/frame_reader.h) + meta at frame time (config/sequence_loader.h)
+//   frames (sequence/frame_reader.h) + meta at frame time (sequence/sequence_loader.h)
 //     -> sky mask from the horizon (terrain/: the sequence's DTM, else the ellipsoid)
 //     -> lens flare stage (flare/flare_detector.h, sun from SPA) when the LFF is on
 //     -> morphological detector (sky only) and differencing detector, both behind the flare mask
-//     -> fusion + tracker + false-track filters (tracking/), ground filter on the same terrain
+//     -> fusion (per camera) -> tracker (cross-camera merge, false-track filters; tracking/),
+//        ground filter on the same terrain
 //     -> tracks as JSON lines.
 //
 // With the lens flare filter off, the flare stage does not run: the detectors get no flare mask
 // and the tracker's flare filter is disabled. The cameras are taken as synchronised: frames of
 // every camera with the same frame_index form one tracker frame at the first camera's time.
-// Deterministic: the same sequence and options give the same tracks. Stage times are measured
-// here (wall clock, steady_clock), not inside the algorithms.
+// Deterministic: the same sequence and options give the same tracks. Step times are measured
+// around the steps (runtime/stage_times.h), not inside the algorithms.
 
 #include <cstdint>
 #include <filesystem>
@@ -23,8 +24,8 @@
 #include <string>
 
 #include "config/algorithm_config.h"
-#include "runtime/stage_times.h"
 #include "core/result.h"
+#include "runtime/stage_times.h"
 
 namespace aotrack::pipeline {
 
@@ -59,8 +60,9 @@ struct PipelineRunStats {
   std::int64_t frames_attitude_valid = 0;
   double attitude_sigma_sum_deg = 0.0;
   std::int64_t track_lines = 0;
-  std::string terrain;                      // what the sky mask and ground filter used
-  std::map<std::string, StageTime> stages;  // "read", "sky", "flare", "morph", "diff", "track"
+  std::string terrain;  // what the sky mask and ground filter used
+  // "read", "sky", "flare", "morph", "diff", "fuse", "track"
+  std::map<std::string, StageTime> stages;
 };
 
 using PipelineProgress = std::function<void(std::int64_t done, std::int64_t total)>;

@@ -6,7 +6,7 @@
 //   - the bit depth is kept: CV_8UC1 stays 8-bit, 16-bit files give CV_16UC1 (full 0..65535
 //     scale; a 12-bit sensor stored in 16 bit is not rescaled). FrameDepth::k8 converts 16-bit
 //     to 8-bit by v * 255 / 65535 rounded.
-// Video files are read by capture/frame_reader.h (OpenCV videoio), not here, to keep core light.
+// Video files are read by sequence/frame_reader.h (OpenCV videoio).
 // Thread-safe.
 
 #include <filesystem>

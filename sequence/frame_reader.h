@@ -1,7 +1,7 @@
 #pragma once
 // Reads a camera's frames from a sequence, as listed in its frame table, either from an image
 // folder (any row, in any order) or from a video file (OpenCV videoio; fastest in order,
-// backward reads re-seek). Frames come out mono by the rule of core/frame_image.h (colour ->
+// backward reads re-seek). Frames come out mono by the rule of sequence/frame_image.h (colour ->
 // BT.601 luminance; 8-bit stays 8-bit, 16-bit stays 16-bit unless FrameDepth::k8).
 // A frame whose size differs from the camera's intrinsics is an error naming the file.
 // Not thread-safe: one reader per thread (an image-folder reader may be copied per thread).

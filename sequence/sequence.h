@@ -2,7 +2,8 @@
 // The description of a recorded flight (the content of sequence.yaml) as typed structs: the
 // cameras with their models, mounts and frame locations, the nav and attitude sources, the DTM
 // and the truth files. The on-disk format is specified in docs/sequence-format.md; the YAML side
-// (load, validate, save) lives in config/sequence_yaml.h, the CSV side in core/sequence_csv.h.
+// (load, validate, save) lives in sequence/sequence_yaml.h, the CSV side in
+// sequence/sequence_csv.h.
 //
 // Paths inside a SequenceDescription are as written in sequence.yaml: relative paths are relative
 // to the sequence directory (resolve them with resolve_path()).

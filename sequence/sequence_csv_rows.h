@@ -1,6 +1,6 @@
 #pragma once
 // Row-at-a-time writers of the sequence CSV files, shared by the whole-file writers
-// (core/sequence_csv.h) and the streaming SequenceWriter. Optional column groups are chosen
+// (sequence/sequence_csv.h) and the streaming SequenceWriter. Optional column groups are chosen
 // when the header is written and must be passed the same for every row.
 
 #include "core/csv.h"

@@ -1,7 +1,7 @@
 #pragma once
 // Loads a whole sequence directory: sequence.yaml, every camera's timestamps.csv, nav.csv and
 // attitude.csv, and builds the meta feed. Truth files are read on demand by their users
-// (core/sequence_csv.h). Frames are read by capture/frame_reader.h.
+// (sequence/sequence_csv.h). Frames are read by sequence/frame_reader.h.
 //
 // Errors stop at the first unusable file (named with its line); warnings from every file are
 // collected. Thread-safe (no shared state).

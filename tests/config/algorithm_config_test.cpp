@@ -113,6 +113,11 @@ TEST(AlgorithmConfig, ErrorsNameTheFileTheLineAndTheKey) {
       {"detectors:\n  differencing:\n    registration: {method: magic}\n",
        {"cfg.yaml:3", "detectors.differencing.registration.method", "phase_then_gauss_newton"}},
       {"tracking: 3\n", {"cfg.yaml:1", "tracking", "expected a mapping"}},
+      // a key without a value is not silently the default
+      {"flare:\n  window_width_px:\n  max_iterations: ~\n",
+       {"cfg.yaml:2", "flare.window_width_px", "no value"}},
+      {"detectors:\n  differencing:\n    tolerance_px: 3000000000\n",
+       {"cfg.yaml:3", "expected an integer in [-2147483648, 2147483647]"}},
       {"something: 1\n", {"cfg.yaml:1", "something"}},
   };
   for (const Case& k : cases) {
