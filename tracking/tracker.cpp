@@ -66,6 +66,7 @@ int Tracker::camera_slot(const std::string& id, const core::CameraModel& model) 
 
 // What one frame's steps share.
 struct Tracker::FrameWork {
+  FrameWork(const TrackerInput& f, TrackerFrameStats& s) : frame(f), stats(s) {}
   const TrackerInput& frame;
   TrackerFrameStats& stats;
   std::vector<int> slots;         // registry slot of each of the frame's cameras
@@ -87,7 +88,7 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   TrackerOutput out;
   out.frame_index = frame.frame_index;
   out.utc_ns = frame.utc_ns;
-  FrameWork w{frame, out.stats};
+  FrameWork w(frame, out.stats);
 
   predict(started_ ? seconds(frame.utc_ns - last_utc_) : 0.0);
   fuse(w);

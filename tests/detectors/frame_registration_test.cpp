@@ -48,7 +48,8 @@ TEST(FrameRegistration, RefinesANoisyImuRotationFromTheImages) {
   FrameRegistration reg;
   RegistrationParams p;
   const RegistrationResult r =
-      reg.refine({cur, 2, prev, 1}, infinite_homography(scene.camera, R_imu), scene.camera.K(), p);
+      reg.refine({cur, 2, prev, 1, cv::Mat(), cv::Mat(), cv::Mat()},
+                 infinite_homography(scene.camera, R_imu), scene.camera.K(), p);
   const double before = max_corner_error(r.H_imu, H_true, s.width, s.height);
   const double after = max_corner_error(r.H, H_true, s.width, s.height);
   std::printf(
@@ -86,7 +87,8 @@ TEST(FrameRegistration, RefinesANoisyImuRotationFromTheImages) {
   // Without refinement the IMU error stays.
   p.method = RefineMethod::kNone;
   const RegistrationResult r0 =
-      reg.refine({cur, 2, prev, 1}, infinite_homography(scene.camera, R_imu), scene.camera.K(), p);
+      reg.refine({cur, 2, prev, 1, cv::Mat(), cv::Mat(), cv::Mat()},
+                 infinite_homography(scene.camera, R_imu), scene.camera.K(), p);
   EXPECT_EQ(r0.method, "imu");
   EXPECT_FALSE(r0.aligned);
   EXPECT_NEAR(max_corner_error(r0.H, H_true, s.width, s.height), before, 1e-9);
@@ -111,7 +113,8 @@ TEST(FrameRegistration, APhaseCorrelatedShiftOnAWideLensIsRefinedAsARotation) {
   const Eigen::Matrix3d R_imu = test::small_rotation(-0.006, 0.008, 0.0) * kTrueR;
   FrameRegistration reg;
   const RegistrationResult r =
-      reg.refine({test::finish_frame(b, 2.0, 2), 2, test::finish_frame(a, 2.0, 1), 1},
+      reg.refine({test::finish_frame(b, 2.0, 2), 2, test::finish_frame(a, 2.0, 1), 1, cv::Mat(),
+                  cv::Mat(), cv::Mat()},
                  infinite_homography(scene.camera, R_imu), scene.camera.K(), RegistrationParams{});
   const double before = max_corner_error(r.H_imu, H_true, s.width, s.height);
   const double after = max_corner_error(r.H, H_true, s.width, s.height);
@@ -133,8 +136,9 @@ TEST(FrameRegistration, RejectsARefinementOnAFeaturelessSky) {
   FrameRegistration reg;
   const Eigen::Matrix3d H_imu = infinite_homography(scene.camera, kImuError * kTrueR);
   const RegistrationResult r =
-      reg.refine({test::finish_frame(b, 2.0, 2), -1, test::finish_frame(a, 2.0, 1), -1}, H_imu,
-                 scene.camera.K(), RegistrationParams{});
+      reg.refine({test::finish_frame(b, 2.0, 2), -1, test::finish_frame(a, 2.0, 1), -1, cv::Mat(),
+                  cv::Mat(), cv::Mat()},
+                 H_imu, scene.camera.K(), RegistrationParams{});
   std::printf("featureless sky: %s; %s\n", r.method.c_str(), r.note.c_str());
   EXPECT_LT(max_corner_error(r.H, H_imu, s.width, s.height), 1.0);
   EXPECT_FALSE(r.note.empty());
