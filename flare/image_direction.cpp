@@ -137,8 +137,8 @@ std::optional<SunBlob> ImageDirectionSearch::find_sun_near(const cv::Mat& image,
                                                            const FlareConfig& cfg) {
   // The region, its origin and size multiples of the downsampling factor so that each tiny pixel
   // averages whole image pixels as in the global path.
-  const int f = kSunFactor;
-  const auto down = [f](double v) { return static_cast<int>(std::floor(v / f)) * f; };
+  constexpr int f = kSunFactor;
+  const auto down = [](double v) { return static_cast<int>(std::floor(v / f)) * f; };
   const int x0 = std::max(0, down(near_px.x() - radius_px));
   const int y0 = std::max(0, down(near_px.y() - radius_px));
   const int x1 = std::min(down(image.cols), down(near_px.x() + radius_px) + f);

@@ -107,7 +107,9 @@ TEST(Ulog, TruncatedFileKeepsWhatWasCompleteAndWarns) {
   for (std::size_t cut = 16; cut < full.size(); cut += 7) {
     auto log = parse_ulog(full.substr(0, cut), "cut.ulg");
     ASSERT_TRUE(log) << cut;
-    if (const auto* s = log->find("vehicle_attitude")) EXPECT_LE(s->records.size(), 2u);
+    if (const auto* s = log->find("vehicle_attitude")) {
+      EXPECT_LE(s->records.size(), 2u);
+    }
   }
   auto log = parse_ulog(full.substr(0, full.size() - 5), "cut.ulg");
   ASSERT_TRUE(log);

@@ -48,7 +48,9 @@ TEST(SequenceCsvRoundTrip, Nav) {
     EXPECT_NEAR(a.position.lon_rad, b.position.lon_rad, core::deg2rad(0.6e-9));
     EXPECT_NEAR(a.position.alt_m, b.position.alt_m, 0.6e-4);
     ASSERT_EQ(a.vel_ned_mps.has_value(), b.vel_ned_mps.has_value());
-    if (a.vel_ned_mps) EXPECT_LT((*a.vel_ned_mps - *b.vel_ned_mps).norm(), 1e-6);
+    if (a.vel_ned_mps) {
+      EXPECT_LT((*a.vel_ned_mps - *b.vel_ned_mps).norm(), 1e-6);
+    }
     EXPECT_EQ(a.fix, b.fix);
   }
 }
