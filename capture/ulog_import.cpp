@@ -73,6 +73,10 @@ Result<ImportedMeta> import_ulog(const UlogFile& log) {
       ++m.rows_rejected;
       continue;
     }
+    if (!std::isfinite(*fix) || *fix < 0 || *fix > 255) {  // fix_type is a uint8 in PX4's logs
+      ++m.rows_rejected;
+      continue;
+    }
     const int fx = static_cast<int>(*fix);
     m.best_fix = std::max(m.best_fix, fx);
     if (fx < core::kFix2D) {
