@@ -432,8 +432,8 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
   in.frame_index = set.frame_index;
   in.utc_ns = set.utc_ns;
   in.meta = set.meta;
-  in.cameras = set.tracker_cameras;
-  in.objects = set.objects;
+  in.cameras = std::move(set.tracker_cameras);  // consumed: not copied on the frame path
+  in.objects = std::move(set.objects);
   auto r = m.tracker->process(in);
   if (!r) return r.error();
   m.st.measurements += r->stats.measurements;

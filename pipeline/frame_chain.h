@@ -62,7 +62,8 @@ struct FrameSet {
   core::FrameMeta meta;  // set by prepare() from the meta feed
   std::vector<CameraFrame> cameras;
   // Set by fuse(): every present camera's model, detections of both detectors, flare line and
-  // mask and image rotation, and their per-camera objects (tracking/fusion.h).
+  // mask and image rotation, and their per-camera objects (tracking/fusion.h); track() consumes
+  // them.
   std::vector<tracking::CameraDetections> tracker_cameras;
   std::optional<std::vector<tracking::CameraObject>> objects;
   tracking::TrackerOutput output;  // set by track()
