@@ -10,6 +10,7 @@
 #include "core/angles.h"
 #include "core/csv.h"
 #include "detectors/differencing_detector.h"
+#include "detectors/horizon_estimate.h"
 #include "detectors/infinite_homography.h"
 #include "detectors/morphological_detector.h"
 #include "flare/flare_detector.h"
@@ -42,6 +43,10 @@ struct Lane {
   cv::Mat prev_image, prev_flare;
   std::optional<Eigen::Matrix3d> prev_R_BN;
   std::int64_t prev_index = -1;
+  // Without an attitude: the last rotation the images measured (previous -> current camera
+  // axes) and the frame it ended at, the next registration's prior (a constant rate).
+  std::optional<Eigen::Matrix3d> last_image_rotation;
+  std::int64_t last_image_rotation_index = -1;
 };
 
 }  // namespace
@@ -273,6 +278,10 @@ core::Status FrameChain::prepare(FrameSet& set, const core::FrameMeta& meta) {
     if (profile && meta.attitude_valid) {
       lane.masker->compute(*profile, R_BN, lane.sky_raw);
       cv::compare(lane.sky_raw, terrain::kMaskSky, cf.sky, cv::CMP_EQ);
+    } else {
+      // No pose to place the horizon: the image's own horizon keeps the ground out.
+      detectors::estimate_sky_mask(cf.image, cf.sky);
+      ++m.st.frames_image_sky;
     }
   }
   m.add_time("sky", t0);
@@ -367,26 +376,37 @@ core::Status FrameChain::run_detection(FrameSet& set, const core::FrameMeta& met
 
 core::Status FrameChain::detect_diff(FrameSet& set) {
   Impl& m = *impl_;
-  if (!m.differencing.load(std::memory_order_relaxed) || !set.meta.attitude_valid) {
-    return core::ok_status();
-  }
+  if (!m.differencing.load(std::memory_order_relaxed)) return core::ok_status();
   const auto t0 = SteadyClock::now();
+  const bool attitude = set.meta.attitude_valid;
   const Eigen::Matrix3d R_BN = set.meta.q_BN.normalized().toRotationMatrix();
   for (std::size_t c = 0; c < m.lanes.size(); ++c) {
     Lane& lane = m.lanes[c];
     CameraFrame& cf = set.cameras[c];
-    if (!cf.present || !cf.prev_R_BN || cf.prev_image.empty()) continue;
+    if (!cf.present || cf.prev_image.empty()) continue;
+    // The registration's prior: the attitude's rotation between the two frames; without an
+    // attitude at both, the images' last measured rotation when it ended at the previous
+    // frame (a constant rate), else none.
+    Eigen::Matrix3d R_cp = Eigen::Matrix3d::Identity();
+    if (attitude && cf.prev_R_BN) {
+      R_cp = detectors::camera_rotation_between(lane.model.R_CB(), *cf.prev_R_BN, R_BN);
+    } else if (attitude) {
+      continue;  // the attitude just came back: start again from this frame
+    } else if (lane.last_image_rotation && lane.last_image_rotation_index == cf.prev_index) {
+      R_cp = *lane.last_image_rotation;
+    }
     detectors::DiffFrame cur{cf.image, cf.flare_mask, cf.sky, set.frame_index};
     detectors::DiffFrame prev{cf.prev_image, cf.prev_flare, cv::Mat(), cf.prev_index};
-    const Eigen::Matrix3d R_cp =
-        detectors::camera_rotation_between(lane.model.R_CB(), *cf.prev_R_BN, R_BN);
     auto r = m.diff->detect(cur, prev, lane.model, R_cp, lane.diff_state, cf.diff);
     if (!r) return core::Error{"differencing, camera " + lane.spec->id + ": " + r.error().message};
     cf.image_rotation.reset();
+    lane.last_image_rotation.reset();
     if (r->registration.aligned) {
       if (auto R = detectors::rotation_from_infinite_homography(lane.model, r->registration.H)) {
         cf.image_rotation =
             tracking::ImageRotation{cf.prev_index, *R, r->registration.rotation_cov};
+        lane.last_image_rotation = *R;
+        lane.last_image_rotation_index = set.frame_index;
       }
     }
   }
@@ -438,6 +458,7 @@ core::Result<tracking::TrackerOutput> FrameChain::track(FrameSet& set) {
   if (!r) return r.error();
   m.st.measurements += r->stats.measurements;
   m.st.masked_measurements += r->stats.masked_measurements;
+  if (r->stats.attitude_source == tracking::AttitudeSource::kImage) ++m.st.frames_image_attitude;
   if (r->stats.attitude_valid) {
     ++m.st.frames_attitude_valid;
     m.st.frames_attitude_aided += r->stats.attitude_aided;

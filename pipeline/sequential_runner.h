@@ -53,6 +53,10 @@ struct PipelineRunStats {
   std::int64_t masked_measurements = 0;
   std::int64_t frames_with_flares = 0;  // camera-frames where the flare stage declared a flare
   std::int64_t frames_without_meta = 0;
+  // Camera-frames whose sky region came from the image alone (no pose to place the horizon).
+  std::int64_t frames_image_sky = 0;
+  // Frames stabilised by the images' rotation alone (no attitude source).
+  std::int64_t frames_image_attitude = 0;
   // Frames whose attitude the images' rotation aided (tracking/attitude_aiding.h), and the sum
   // over the frames with a valid attitude of its largest axis sigma [deg].
   std::int64_t frames_attitude_aided = 0;

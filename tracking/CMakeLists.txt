@@ -7,6 +7,7 @@ add_library(aotrack_tracking
   tracking_config.cpp
   measurement_noise.cpp
   attitude_aiding.cpp
+  image_attitude.cpp
   fusion.cpp
   track.cpp
   filter_geometry.cpp

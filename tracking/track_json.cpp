@@ -99,6 +99,20 @@ class Reader {
 
 }  // namespace
 
+const char* attitude_source_name(AttitudeSource s) {
+  switch (s) {
+    case AttitudeSource::kNone:
+      return "none";
+    case AttitudeSource::kImu:
+      return "imu";
+    case AttitudeSource::kImuImage:
+      return "imu+image";
+    case AttitudeSource::kImage:
+      return "image";
+  }
+  return "unknown";
+}
+
 json track_to_json(const TrackReport& r) {
   json j;
   j["v"] = kTracksFormatVersion;
@@ -116,6 +130,7 @@ json track_to_json(const TrackReport& r) {
       r.azimuth_rate_rps ? json(core::rad2deg(*r.azimuth_rate_rps)) : json(nullptr);
   j["elevation_rate_dps"] = core::rad2deg(r.elevation_rate_rps);
   j["sigma_deg"] = core::rad2deg(r.sigma_rad);
+  j["attitude_source"] = attitude_source_name(r.attitude_source);
   j["camera"] = r.camera_id;
   j["pixel"] = r.pixel ? json::array({r.pixel->x(), r.pixel->y()}) : json(nullptr);
   j["pixel_source"] = r.pixel ? (r.pixel_measured ? "measured" : "predicted") : "none";
@@ -186,6 +201,20 @@ core::Result<TrackReport> track_from_json(const nlohmann::json& j, const std::st
   }
   r.elevation_rate_rps = core::deg2rad(rd.number("elevation_rate_dps", 0.0, false));
   r.sigma_rad = core::deg2rad(rd.number("sigma_deg", 0.0, false));
+  if (rd.field("attitude_source", false)) {
+    const std::string src = rd.text("attitude_source");
+    bool src_ok = false;
+    for (AttitudeSource a : {AttitudeSource::kNone, AttitudeSource::kImu, AttitudeSource::kImuImage,
+                             AttitudeSource::kImage}) {
+      if (src == attitude_source_name(a)) {
+        r.attitude_source = a;
+        src_ok = true;
+      }
+    }
+    if (!rd.failed() && !src_ok) {
+      rd.fail("attitude_source", "is '" + src + "', expected none, imu, imu+image or image");
+    }
+  }
   r.camera_id = rd.text("camera", false);
   if (auto p = rd.vector("pixel", 2, false)) r.pixel = Eigen::Vector2d((*p)(0), (*p)(1));
   r.pixel_measured = rd.text("pixel_source", false) == "measured";

@@ -14,6 +14,15 @@
 
 namespace aotrack::tracking {
 
+// Where the attitude that stabilised a frame's bearings came from.
+enum class AttitudeSource : std::uint8_t {
+  kNone,      // no attitude: detections not used, tracks only predicted
+  kImu,       // the attitude source (IMU / AHRS) alone
+  kImuImage,  // the source, aided by the images' frame-to-frame rotation
+  kImage,     // the images' rotation alone: bearings in the stabilised frame, not NED
+};
+const char* attitude_source_name(AttitudeSource s);  // "none", "imu", "imu+image", "image"
+
 struct TrackReport {
   std::int64_t frame_index = 0;
   core::UtcNs utc_ns = 0;
@@ -27,6 +36,9 @@ struct TrackReport {
   std::optional<double> azimuth_rate_rps;  // undefined at the vertical
   double elevation_rate_rps = 0.0;
   double sigma_rad = 0.0;  // largest bearing standard deviation
+  // The frame's attitude source. kImage: bearing, azimuth and elevation are in the stabilised
+  // frame (the body's axes at the run's first frame without a source: x forward, z down).
+  AttitudeSource attitude_source = AttitudeSource::kImu;
   // Camera and pixel: of the measurement that updated the track in this frame ("measured"), or
   // the projection of the filtered bearing into the camera of the last hit ("predicted");
   // no pixel when the bearing is behind that camera.
@@ -54,6 +66,7 @@ struct TrackerFrameStats {
   int new_tracks = 0;
   int deleted_tracks = 0;
   bool attitude_valid = true;  // false: the frame's detections were not used
+  AttitudeSource attitude_source = AttitudeSource::kImu;
   bool attitude_aided = false;        // the attitude was aided by the images' rotation
   bool attitude_gate_failed = false;  // the aiding restarted from the source on a failed gate
   double attitude_sigma_deg = 0.0;    // the frame attitude's largest axis sigma [deg]

@@ -50,7 +50,8 @@ int keep_rank(const Track& t) {
 Tracker::Tracker(const TrackingConfig& config, std::shared_ptr<TerrainQuery> terrain)
     : config_(validated(config)),
       terrain_(std::move(terrain)),
-      aiding_(config_.attitude_aiding, attitude_covariance(config_.noise)) {}
+      aiding_(config_.attitude_aiding, attitude_covariance(config_.noise)),
+      image_attitude_(config_.image_attitude) {}
 
 int Tracker::camera_slot(const std::string& id, const core::CameraModel& model) {
   for (std::size_t i = 0; i < camera_ids_.size(); ++i) {
@@ -72,6 +73,8 @@ struct Tracker::FrameWork {
   std::vector<int> slots;         // registry slot of each of the frame's cameras
   std::vector<int> frame_camera;  // frame camera of each registry slot (-1: not in this frame)
   Eigen::Matrix3d R_BN = Eigen::Matrix3d::Identity();
+  AttitudeSource source = AttitudeSource::kNone;
+  bool has_attitude() const { return source != AttitudeSource::kNone; }
   std::vector<Measurement> meas;
   std::vector<char> masked, masked_centre;  // measurement in the flare mask (box, centre)
   std::vector<char> gated_by_any;           // some track's gate holds the measurement
@@ -97,16 +100,18 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   spawn(w);
   advance_lifecycle(frame.utc_ns);
   delete_duplicates();
+  const bool true_attitude =
+      w.source == AttitudeSource::kImu || w.source == AttitudeSource::kImuImage;
   for (Track& t : tracks_) {
     if (t.status != TrackStatus::kDeleted && t.associated_this_frame && !t.rejected()) {
-      run_filters(t, frame.frame_index);
+      run_filters(t, frame.frame_index, true_attitude);
     }
   }
 
   for (const Track& t : tracks_) {
-    out.tracks.push_back(
-        report(t, frame,
-               frame.meta.attitude_valid ? std::optional<Eigen::Matrix3d>(w.R_BN) : std::nullopt));
+    out.tracks.push_back(report(
+        t, frame, w.has_attitude() ? std::optional<Eigen::Matrix3d>(w.R_BN) : std::nullopt,
+        w.source));
     if (t.status == TrackStatus::kDeleted) ++out.stats.deleted_tracks;
   }
   std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
@@ -146,12 +151,28 @@ void Tracker::fuse(FrameWork& w) {
     st.attitude_aided = att.aided;
     st.attitude_gate_failed = att.gate_failed;
     st.attitude_sigma_deg = core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
-    w.meas = frame.objects
-                 ? measurements_from_objects(*frame.objects, frame.cameras, w.R_BN, config_.fusion,
-                                             att.cov)
-                 : fuse_detections(frame.cameras, w.R_BN, config_.fusion, config_.noise, att.cov);
+    w.source = att.aided ? AttitudeSource::kImuImage : AttitudeSource::kImu;
+    image_attitude_.reset();
+    w.meas = measurements(frame, w.R_BN, att.cov);
+  } else if (config_.image_attitude.enabled) {
+    aiding_.reset();
+    const ImageAttitudeEstimate att = image_attitude_.update(frame.frame_index, frame.cameras);
+    w.R_BN = att.R_BS;
+    w.source = AttitudeSource::kImage;
+    st.attitude_sigma_deg = core::rad2deg(std::sqrt(std::max(att.cov.diagonal().maxCoeff(), 0.0)));
+    w.meas = measurements(frame, w.R_BN, att.cov);
   } else {
     aiding_.reset();
+  }
+  st.attitude_source = w.source;
+  if (w.has_attitude()) {
+    const bool image_only = w.source == AttitudeSource::kImage;
+    if (last_image_only_ && *last_image_only_ != image_only) {
+      // The bearings of the tracks are in the other frame of reference.
+      for (Track& t : tracks_) t.status = TrackStatus::kDeleted;
+      std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
+    }
+    last_image_only_ = image_only;
   }
   st.measurements = static_cast<int>(w.meas.size());
   const bool lff = config_.flare_filter.enabled;
@@ -163,6 +184,15 @@ void Tracker::fuse(FrameWork& w) {
     st.masked_measurements += w.masked[j];
   }
   w.ownship_ecef = core::ecef_from_geodetic(frame.meta.position);
+}
+
+std::vector<Measurement> Tracker::measurements(const TrackerInput& frame,
+                                               const Eigen::Matrix3d& R_BN,
+                                               const Eigen::Matrix3d& attitude_cov) const {
+  return frame.objects ? measurements_from_objects(*frame.objects, frame.cameras, R_BN,
+                                                   config_.fusion, attitude_cov)
+                       : fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise,
+                                         attitude_cov);
 }
 
 GateEntry Tracker::gate(const Track& t, const Measurement& m,
@@ -197,8 +227,7 @@ void Tracker::associate(FrameWork& w) {
   for (int i = 0; i < nt; ++i) {
     const Track& t = tracks_[static_cast<std::size_t>(i)];
     const std::optional<ArtifactPrediction> art =
-        w.frame.meta.attitude_valid ? predict_artifact(t, w.frame, w.frame_camera, w.R_BN)
-                                    : std::nullopt;
+        w.has_attitude() ? predict_artifact(t, w.frame, w.frame_camera, w.R_BN) : std::nullopt;
     for (int j = 0; j < nm; ++j) {
       GateEntry& g = gates[static_cast<std::size_t>(i * nm + j)];
       g = gate(t, w.meas[static_cast<std::size_t>(j)], art);
@@ -222,7 +251,8 @@ HitRecord Tracker::make_record(const FrameWork& w, const Measurement& m, bool ma
   r.R_CN = cam.camera.R_CB() * w.R_BN;
   r.masked = masked;
   r.masked_centre = masked_centre;
-  r.nav_valid = frame.meta.nav_valid;
+  // The ground test needs the ray in true NED: not with the images' stabilised frame.
+  r.nav_valid = frame.meta.nav_valid && w.source != AttitudeSource::kImage;
   r.ownship = frame.meta.position;
   r.ownship_ecef = w.ownship_ecef;
   if (cam.flare) {
@@ -371,7 +401,7 @@ void Tracker::delete_duplicates() {
   }
 }
 
-void Tracker::run_filters(Track& t, std::int64_t frame_index) {
+void Tracker::run_filters(Track& t, std::int64_t frame_index, bool true_attitude) {
   // The camera with the most recent records carries the image-space tests.
   std::vector<int> count(camera_ids_.size(), 0);
   for (const HitRecord& h : t.history) ++count[static_cast<std::size_t>(h.camera_slot)];
@@ -435,7 +465,10 @@ void Tracker::run_filters(Track& t, std::int64_t frame_index) {
       return;
     }
   }
-  if (config_.static_filter.enabled) {
+  // Without a true attitude a target that a pan/tilt head or the pilot keeps centred is fixed
+  // in the image while the scene moves, exactly as dirt on the lens is: the static test would
+  // reject the aircraft, so it runs only with an attitude source.
+  if (config_.static_filter.enabled && true_attitude) {
     const FilterVerdict v = static_filter(in_camera, camera, config_.static_filter);
     if (v.decision == Decision::kReject) {
       reject(RejectReason::kStatic, v.detail);
@@ -502,7 +535,8 @@ std::optional<Tracker::ArtifactPrediction> Tracker::predict_artifact(
 }
 
 TrackReport Tracker::report(const Track& t, const TrackerInput& frame,
-                            const std::optional<Eigen::Matrix3d>& R_BN) const {
+                            const std::optional<Eigen::Matrix3d>& R_BN,
+                            AttitudeSource source) const {
   TrackReport r;
   r.frame_index = frame.frame_index;
   r.utc_ns = frame.utc_ns;
@@ -518,6 +552,7 @@ TrackReport Tracker::report(const Track& t, const TrackerInput& frame,
   r.azimuth_rate_rps = rates.azimuth_rate_rps;
   r.elevation_rate_rps = rates.elevation_rate_rps;
   r.sigma_rad = t.filter.bearing_sigma_max_rad();
+  r.attitude_source = source;
   const std::size_t slot = static_cast<std::size_t>(t.last_camera_slot);
   r.camera_id = camera_ids_[slot];
   if (t.hit_this_frame) {

@@ -5,7 +5,9 @@
 //  1. predict every track to the frame's time (tracking/bearing_filter.h);
 //  2. fuse the detections (tracking/fusion.h) into NED measurements with the frame's attitude,
 //     aided by the images' frame-to-frame rotation (tracking/attitude_aiding.h) and with that
-//     estimate's covariance;
+//     estimate's covariance; without an attitude source, into the stabilised frame the images'
+//     rotation keeps (tracking/image_attitude.h), where a switch between the two restarts
+//     every track;
 //  3. gate by Mahalanobis distance and assign by global nearest neighbour (association.h);
 //  4. update the assigned tracks; a measurement inside the flare mask (lens flare filter on)
 //     updates no track and starts none, but is remembered by the track it was assigned to;
@@ -34,6 +36,7 @@
 #include "core/result.h"
 #include "tracking/association.h"
 #include "tracking/attitude_aiding.h"
+#include "tracking/image_attitude.h"
 #include "tracking/measurement.h"
 #include "tracking/track.h"
 #include "tracking/track_report.h"
@@ -72,6 +75,9 @@ class Tracker {
   void spawn(FrameWork& w);
   void advance_lifecycle(core::UtcNs utc_ns);
   void delete_duplicates();
+  // The frame's measurements with attitude R_BN and that attitude's covariance.
+  std::vector<Measurement> measurements(const TrackerInput& frame, const Eigen::Matrix3d& R_BN,
+                                        const Eigen::Matrix3d& attitude_cov) const;
   GateEntry gate(const Track& t, const Measurement& m,
                  const std::optional<ArtifactPrediction>& art) const;
   HitRecord make_record(const FrameWork& w, const Measurement& m, bool masked,
@@ -81,14 +87,19 @@ class Tracker {
   std::optional<ArtifactPrediction> predict_artifact(const Track& t, const TrackerInput& frame,
                                                      const std::vector<int>& frame_camera,
                                                      const Eigen::Matrix3d& R_BN) const;
-  void run_filters(Track& t, std::int64_t frame_index);
-  // R_BN: the frame's (aided) attitude, or empty without a valid one.
+  // true_attitude: the frame's attitude came from a source, not from the images alone.
+  void run_filters(Track& t, std::int64_t frame_index, bool true_attitude);
+  // R_BN: the frame's attitude (or stabilised frame), or empty without one.
   TrackReport report(const Track& t, const TrackerInput& frame,
-                     const std::optional<Eigen::Matrix3d>& R_BN) const;
+                     const std::optional<Eigen::Matrix3d>& R_BN, AttitudeSource source) const;
 
   TrackingConfig config_;
   std::shared_ptr<TerrainQuery> terrain_;
   AttitudeAiding aiding_;
+  ImageAttitude image_attitude_;
+  // Of the last frame with an attitude: whether it came from the images alone. The two are
+  // different frames of reference; a switch restarts the tracks.
+  std::optional<bool> last_image_only_;
   std::vector<Track> tracks_;
   std::vector<std::string> camera_ids_;
   std::vector<core::CameraModel> camera_models_;

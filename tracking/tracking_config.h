@@ -61,6 +61,20 @@ struct AttitudeAidingConfig {
   double gate_chi2 = 16.27;
 };
 
+// The attitude without an attitude source (no IMU/AHRS in the recording or live feed): the
+// frame-to-frame rotation the images measured (the differencing detector's registration) is
+// integrated into a stabilised frame, the camera body's axes at the first frame
+// (tracking/image_attitude.h). Where nothing measured it (a clear sky, the first frame, a
+// failed registration) the camera is taken to have held still, with unmeasured_sigma_mrad of
+// rotation per frame about each axis. Bearings are then relative to that frame, not to NED,
+// and the ground and static filters do not run (both need the true attitude).
+struct ImageAttitudeConfig {
+  bool enabled = true;
+  double unmeasured_sigma_mrad = 2.0;
+  // Added to each measured rotation's standard error in quadrature, per axis [mrad].
+  double registration_floor_mrad = 0.35;
+};
+
 struct GatingConfig {
   // Mahalanobis gate on the 2-dof innovation (chi^2; 13.82 = 99.9 %).
   double gate_chi2 = 13.82;
@@ -154,6 +168,7 @@ struct TrackingConfig {
   FusionConfig fusion;
   NoiseConfig noise;
   AttitudeAidingConfig attitude_aiding;
+  ImageAttitudeConfig image_attitude;
   GatingConfig gating;
   LifecycleConfig lifecycle;
   StaticFilterConfig static_filter;

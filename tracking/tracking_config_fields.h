@@ -42,6 +42,14 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
+requires std::same_as<std::remove_const_t<C>, ImageAttitudeConfig>
+void visit_fields(C& c, V&& v) {
+  v("enabled", c.enabled);
+  v("unmeasured_sigma_mrad", c.unmeasured_sigma_mrad);
+  v("registration_floor_mrad", c.registration_floor_mrad);
+}
+
+template <class C, class V>
 requires std::same_as<std::remove_const_t<C>, GatingConfig>
 void visit_fields(C& c, V&& v) {
   v("gate_chi2", c.gate_chi2);
@@ -104,6 +112,7 @@ requires std::same_as<std::remove_const_t<C>, TrackingConfig>
 void visit_fields(C& c, V&& v) {
   v("noise", c.noise);
   v("attitude_aiding", c.attitude_aiding);
+  v("image_attitude", c.image_attitude);
   v("gating", c.gating);
   v("lifecycle", c.lifecycle);
   v("static_filter", c.static_filter);

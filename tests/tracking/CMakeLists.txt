@@ -7,3 +7,4 @@ aotrack_add_test(tracking_tracker_test SOURCES tracker_test.cpp LIBS aotrack_tra
 aotrack_add_test(tracking_filters_test SOURCES filters_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_track_json_test SOURCES track_json_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_attitude_aiding_test SOURCES attitude_aiding_test.cpp LIBS aotrack_tracking)
+aotrack_add_test(tracking_image_attitude_test SOURCES image_attitude_test.cpp LIBS aotrack_tracking)

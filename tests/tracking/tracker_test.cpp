@@ -131,8 +131,10 @@ TEST(Tracker, TwoTargetsKeepTheirIdsAndTimeMustIncrease) {
   EXPECT_EQ(tracker.tracks().size(), before);
 }
 
-TEST(Tracker, FramesWithoutAttitudeUseNoDetections) {
-  Tracker tracker(small_config());
+TEST(Tracker, FramesWithoutAttitudeUseNoDetectionsWhenTheImageAttitudeIsOff) {
+  TrackingConfig c = small_config();
+  c.image_attitude.enabled = false;
+  Tracker tracker(c);
   Script s;
   TrackerInput in = s.frame(0, true);
   in.meta.attitude_valid = false;
@@ -140,6 +142,114 @@ TEST(Tracker, FramesWithoutAttitudeUseNoDetections) {
   ASSERT_TRUE(r.ok());
   EXPECT_TRUE(r->tracks.empty());
   EXPECT_FALSE(r->stats.attitude_valid);
+  EXPECT_EQ(r->stats.attitude_source, AttitudeSource::kNone);
+}
+
+// The camera's rotation from frame k-1 to k of a yaw of 0.2 deg per frame.
+Eigen::Matrix3d pan_since_previous(const core::CameraModel& cam, int k) {
+  const auto at = [](int i) {
+    return meta_at(kT0 + i * kFrameNs, core::EulerZYX::from_deg(0, 0, 0.2 * i), ownship_at(0.0));
+  };
+  return test::R_CN(cam, at(k)) * test::R_CN(cam, at(k - 1)).transpose();
+}
+
+// No attitude source, the camera pans 0.2 deg per frame in yaw (the images measure it) and the
+// target stands still in the world, so it moves across the image: the stabilised frame holds
+// it still, one track is confirmed and its bearing stays where it started.
+TEST(Tracker, WithoutAttitudeTheImagesRotationStabilisesTheTrack) {
+  Tracker tracker(small_config());
+  const core::CameraModel cam = make_camera();
+  const Eigen::Vector3d target = ned_from_azel(core::deg2rad(10.0), core::deg2rad(2.0));
+  std::optional<Eigen::Vector3d> first_bearing;
+  std::int64_t id = -1;
+  for (int k = 0; k < 20; ++k) {
+    core::FrameMeta m = meta_at(kT0 + k * kFrameNs, core::EulerZYX::from_deg(0, 0, 0.2 * k),
+                                ownship_at(0.1 * k));
+    const Eigen::Vector2d px = pixel_of(cam, m, target);
+    m.attitude_valid = false;
+    m.nav_valid = false;
+    TrackerInput in = frame_input(k, m, cam, {detection_at(cam, px)});
+    if (k > 0) {
+      ImageRotation ir;
+      ir.previous_frame_index = k - 1;
+      ir.R_current_previous = pan_since_previous(cam, k);
+      const double sig = 0.3 / cam.K()(0, 0);
+      ir.cov = sig * sig * Eigen::Matrix3d::Identity();
+      in.cameras[0].image_rotation = ir;
+    }
+    auto r = tracker.process(in);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->stats.attitude_source, AttitudeSource::kImage);
+    ASSERT_EQ(r->tracks.size(), 1u) << "frame " << k;
+    const TrackReport& t = r->tracks[0];
+    if (k == 0) {
+      id = t.id;
+      first_bearing = t.bearing_ned;
+    }
+    EXPECT_EQ(t.id, id);
+    EXPECT_EQ(t.attitude_source, AttitudeSource::kImage);
+    EXPECT_LT(angle_between(t.bearing_ned, *first_bearing), 1e-3) << "frame " << k;
+    if (k >= 4) EXPECT_TRUE(t.valid) << "frame " << k;
+  }
+}
+
+// A pan/tilt head keeps the aircraft centred while the scene turns by: fixed in the image, as
+// lens dirt would be. With an attitude source the static filter rejects it (it cannot be a
+// distant object); from the images' rotation alone it cannot tell, and keeps the track.
+TEST(Tracker, ATargetKeptCentredIsNotRejectedAsStaticWithoutAttitude) {
+  const core::CameraModel cam = make_camera();
+  const Eigen::Vector2d centre(640.0, 480.0);
+  auto run = [&](bool with_source) {
+    Tracker tracker(small_config());
+    TrackerOutput last;
+    for (int k = 0; k < 20; ++k) {
+      core::FrameMeta m = meta_at(kT0 + k * kFrameNs, core::EulerZYX::from_deg(0, 0, 0.2 * k),
+                                  ownship_at(0.1 * k));
+      m.attitude_valid = with_source;
+      TrackerInput in = frame_input(k, m, cam, {detection_at(cam, centre)});
+      if (k > 0) {
+        ImageRotation ir;
+        ir.previous_frame_index = k - 1;
+        ir.R_current_previous = pan_since_previous(cam, k);
+        const double sig = 0.3 / cam.K()(0, 0);
+        ir.cov = sig * sig * Eigen::Matrix3d::Identity();
+        in.cameras[0].image_rotation = ir;
+      }
+      auto r = tracker.process(in);
+      EXPECT_TRUE(r.ok());
+      if (r) last = *r;
+    }
+    return last;
+  };
+  const TrackerOutput imu = run(true);
+  ASSERT_FALSE(imu.tracks.empty());
+  EXPECT_EQ(imu.tracks[0].rejection.reason, RejectReason::kStatic);
+  const TrackerOutput image = run(false);
+  ASSERT_EQ(image.tracks.size(), 1u);
+  EXPECT_EQ(image.tracks[0].rejection.reason, RejectReason::kNone);
+  EXPECT_TRUE(image.tracks[0].valid);
+}
+
+// The stabilised frame and NED are different frames of reference: when the attitude source
+// comes back (or goes away) the tracks restart instead of jumping.
+TEST(Tracker, ASwitchBetweenImageAndSourceAttitudeRestartsTheTracks) {
+  Tracker tracker(small_config());
+  Script s;
+  std::int64_t image_id = -1;
+  for (int k = 0; k < 6; ++k) {
+    TrackerInput in = s.frame(k, true);
+    in.meta.attitude_valid = false;
+    auto r = tracker.process(in);
+    ASSERT_TRUE(r.ok());
+    ASSERT_EQ(r->tracks.size(), 1u);
+    image_id = r->tracks[0].id;
+  }
+  auto r = tracker.process(s.frame(6, true));
+  ASSERT_TRUE(r.ok());
+  ASSERT_EQ(r->tracks.size(), 1u);
+  EXPECT_NE(r->tracks[0].id, image_id);
+  EXPECT_EQ(r->tracks[0].attitude_source, AttitudeSource::kImu);
+  EXPECT_EQ(r->tracks[0].status, TrackStatus::kTentative);
 }
 
 // The attitude source jitters by 0.1 deg while the camera and the target stand still; the images'
