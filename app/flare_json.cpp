@@ -17,6 +17,7 @@ nlohmann::json flare_result_json(const flare::FlareResult& r, double time_ms) {
   j["widened_search"] = r.widened;
   j["sun_observed"] = r.sun_observed;
   j["searched"] = r.searched;
+  j["no_light_source"] = r.no_light_source;
   j["sun_outside_fov_deg"] =
       r.sun_outside_fov_deg ? nlohmann::json(*r.sun_outside_fov_deg) : nlohmann::json();
   j["window_width_px"] = r.window_width_px;

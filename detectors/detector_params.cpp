@@ -70,6 +70,11 @@ std::vector<std::string> MorphologicalParams::validate() const {
   c.range("clutter_ring_px", clutter_ring_px, 1, 100);
   if (max_size_factor != 0) c.range("max_size_factor", max_size_factor, 1, 100);
   c.range("min_peak_fraction", min_peak_fraction, 0, 1);
+  c.range("pyramid_levels", pyramid_levels, 0, 6);
+  if (pyramid_levels > 0 && max_size_factor == 0) {
+    c.fail("pyramid_levels > 0 needs the size test (max_size_factor > 0): each level adds the "
+           "sizes the finer one drops");
+  }
   c.range("isolation_margin_px", isolation_margin_px, 1, 50);
   if (strips != 0) c.range("strips", strips, 1, 256);
   c.noise("noise", noise);

@@ -77,6 +77,14 @@ struct MorphologicalParams {
   // close range (15 px element, factor 2: 30 px, an 11 m wingspan at ~1 km with the 8 MP
   // camera), where the differencing detector sees it. 0 turns it off; 1..100.
   double max_size_factor = 2.0;
+  // Larger targets: the same operator and tests on an area-downsampled pyramid (factor 2 per
+  // level, sky and flare masks downsampled with it), each level adding only the objects of its
+  // own size band, those the finer level's size test dropped: a box larger than half the size
+  // limit at that level, i.e. (S 2^(l-1), S 2^l] full-resolution px with S = max_size_factor x
+  // the element (30 px; up to 480 px with 4 levels). A level whose image would be narrower than
+  // 8 elements is skipped, and a detection is dropped when a finer level's lies in its box.
+  // Needs the size test (max_size_factor > 0). 0: full resolution only; 0..6.
+  int pyramid_levels = 4;
   // Isolation test: a compact object's top-hat peak is most of the image's grey-level range
   // (max - min) over its box grown by isolation_margin_px, while a piece of a larger structure
   // (a cloud's protrusion or wisp, the rim of a gap between strips) responds with a part of

@@ -78,6 +78,7 @@ void visit_fields(C& c, V&& v) {
   v("clutter_gap_px", c.clutter_gap_px);
   v("clutter_ring_px", c.clutter_ring_px);
   v("max_size_factor", c.max_size_factor);
+  v("pyramid_levels", c.pyramid_levels);
   v("min_peak_fraction", c.min_peak_fraction);
   v("isolation_margin_px", c.isolation_margin_px);
   v("strips", c.strips);

@@ -54,12 +54,38 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
     out.sky_fraction = 1.0;
     return out;
   }
-  // Robust line fit.
-  std::vector<char> use(xs.size(), 1);
+  // The line most columns agree on: of the lines through pairs of split rows (every third
+  // column), the one with the most rows within `tol` small pixels, refitted to those rows by
+  // least squares. Columns whose split went elsewhere (sea glint below the horizon, the sun's
+  // halo, a cloud bank) are outliers of it, not a bend of it.
+  const double tol = std::max(2.0, 0.01 * h);
+  const auto inliers_of = [&](double la, double lb, std::vector<char>* use) {
+    int n = 0;
+    for (std::size_t i = 0; i < xs.size(); ++i) {
+      const bool in = std::abs(ys[i] - (la * xs[i] + lb)) <= tol;
+      n += in;
+      if (use) (*use)[i] = in;
+    }
+    return n;
+  };
   double a = 0.0;
   double b = 0.0;
-  double sigma = 0.0;
-  for (int round = 0; round < 4; ++round) {
+  int best_in = -1;
+  for (std::size_t i = 0; i < xs.size(); i += 3) {
+    for (std::size_t j = i + 3; j < xs.size(); j += 3) {
+      const double la = (ys[j] - ys[i]) / (xs[j] - xs[i]);
+      const double lb = ys[i] - la * xs[i];
+      const int n = inliers_of(la, lb, nullptr);
+      if (n > best_in) {
+        best_in = n;
+        a = la;
+        b = lb;
+      }
+    }
+  }
+  std::vector<char> use(xs.size(), 1);
+  inliers_of(a, b, &use);
+  {
     double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
     for (std::size_t i = 0; i < xs.size(); ++i) {
       if (!use[i]) continue;
@@ -70,21 +96,15 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
       sxy += xs[i] * ys[i];
     }
     const double det = n * sxx - sx * sx;
-    if (n < 3 || std::abs(det) < 1e-9) break;
-    a = (n * sxy - sx * sy) / det;
-    b = (sy - a * sx) / n;
-    std::vector<double> res;
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      if (use[i]) res.push_back(std::abs(ys[i] - (a * xs[i] + b)));
-    }
-    std::nth_element(res.begin(), res.begin() + static_cast<long>(res.size() / 2), res.end());
-    sigma = 1.4826 * res[res.size() / 2];
-    for (std::size_t i = 0; i < xs.size(); ++i) {
-      use[i] = std::abs(ys[i] - (a * xs[i] + b)) <= std::max(2.5 * sigma, 1.0);
+    if (n >= 3 && std::abs(det) > 1e-9) {
+      a = (n * sxy - sx * sy) / det;
+      b = (sy - a * sx) / n;
     }
   }
+  const int agree = inliers_of(a, b, &use);
+  out.line_fraction = static_cast<double>(agree) / static_cast<double>(xs.size());
   std::vector<double> row(static_cast<std::size_t>(w));
-  const bool line = sigma <= 2.0;
+  const bool line = out.line_fraction >= 0.6;
   if (line) {
     for (int x = 0; x < w; ++x) row[static_cast<std::size_t>(x)] = a * x + b;
     out.method = "line";
@@ -94,6 +114,11 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
     for (int x = 0; x < w; ++x) {
       const double r = col_row[static_cast<std::size_t>(x)];
       raw[static_cast<std::size_t>(x)] = r >= 0 ? r : a * x + b;
+      // A line that a good part of the columns agree with is a floor for the sky: a column
+      // split below it went to sea glint or bright ground.
+      if (out.line_fraction >= 0.3) {
+        raw[static_cast<std::size_t>(x)] = std::min(raw[static_cast<std::size_t>(x)], a * x + b + tol);
+      }
     }
     for (int x = 0; x < w; ++x) {
       std::vector<double> win;
@@ -101,18 +126,24 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
       std::nth_element(win.begin(), win.begin() + static_cast<long>(win.size() / 2), win.end());
       row[static_cast<std::size_t>(x)] = win[win.size() / 2];
     }
-    out.method = "columns";
+    out.method = out.line_fraction >= 0.3 ? "columns above the line" : "columns";
   }
   out.slope = a;
   out.row_at_centre = (a * (w / 2.0) + b + 0.5) * f - 0.5;
+  // The first non-sky row of each full-resolution column, then the mask row by row.
+  std::vector<int> first_ground(static_cast<std::size_t>(image.cols));
+  for (int x = 0; x < image.cols; ++x) {
+    const int sx = std::min(w - 1, x / f);
+    const double hr = (row[static_cast<std::size_t>(sx)] + 0.5) * f - 0.5 - margin_px;
+    first_ground[static_cast<std::size_t>(x)] =
+        static_cast<int>(std::clamp(std::ceil(hr), 0.0, static_cast<double>(image.rows)));
+  }
   long sky = 0;
+  for (int x = 0; x < image.cols; ++x) sky += first_ground[static_cast<std::size_t>(x)];
   for (int y = 0; y < image.rows; ++y) {
     std::uint8_t* m = mask.ptr<std::uint8_t>(y);
     for (int x = 0; x < image.cols; ++x) {
-      const int sx = std::min(w - 1, x / f);
-      const double hr = (row[static_cast<std::size_t>(sx)] + 0.5) * f - 0.5;
-      m[x] = y < hr - margin_px ? 255 : 0;
-      sky += m[x] != 0;
+      m[x] = y < first_ground[static_cast<std::size_t>(x)] ? 255 : 0;
     }
   }
   out.sky_fraction = static_cast<double>(sky) / static_cast<double>(image.total());

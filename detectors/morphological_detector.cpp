@@ -53,6 +53,20 @@ void top_hat(StripMorphology& morph, const cv::Mat& image, cv::Mat& dst, int op,
   }
 }
 
+// A blob of a level downsampled by `f`, in full-resolution pixels (each coarse pixel covers
+// f x f of them; its centre is at f x + (f - 1) / 2).
+Blob upscaled(const Blob& b, int f) {
+  Blob u = b;
+  u.box = core::PixelBox{b.box.x * f, b.box.y * f, b.box.width * f, b.box.height * f};
+  u.area_px = b.area_px * f * f;
+  u.peak_x = b.peak_x * f + (f - 1) / 2;
+  u.peak_y = b.peak_y * f + (f - 1) / 2;
+  const double half = 0.5 * (f - 1);
+  u.sum_wx = f * b.sum_wx + half * b.sum_w;
+  u.sum_wy = f * b.sum_wy + half * b.sum_w;
+  return u;
+}
+
 }  // namespace
 
 MorphologicalDetector::MorphologicalDetector(const MorphologicalParams& params)
@@ -79,7 +93,76 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
     if (!e.empty()) return core::Error{e};
   }
   MorphologicalReport report;
+  detect_level(image, sky_mask, flare_mask, camera, 1, 0, st, out, report);
 
+  // Coarse levels, each from the one before: area-averaged grey levels, sky where all of a
+  // coarse pixel is sky, flare where any of it is.
+  const int element = std::max({close_kernel_.cols, close_kernel_.rows, open_kernel_.cols,
+                                open_kernel_.rows});
+  const int min_box = static_cast<int>(0.5 * params_.max_size_factor * element);
+  if (params_.pyramid_levels > 0 && static_cast<int>(st.levels.size()) < params_.pyramid_levels) {
+    st.levels.resize(static_cast<std::size_t>(params_.pyramid_levels));
+  }
+  const cv::Mat* prev_image = &image;
+  const cv::Mat* prev_sky = &sky_mask;
+  const cv::Mat* prev_flare = &flare_mask;
+  for (int l = 1; l <= params_.pyramid_levels; ++l) {
+    const int scale = 1 << l;
+    if (image.cols / scale < 8 * element || image.rows / scale < 4 * element) break;
+    MorphologicalLevel& lv = st.levels[static_cast<std::size_t>(l - 1)];
+    if (!lv.state) lv.state = std::make_unique<MorphologicalState>();
+    const cv::Size size(prev_image->cols / 2, prev_image->rows / 2);
+    cv::resize(*prev_image, lv.image, size, 0, 0, cv::INTER_AREA);
+    if (prev_sky->empty()) {
+      lv.sky.release();
+    } else {
+      cv::resize(*prev_sky, lv.sky, size, 0, 0, cv::INTER_AREA);
+      cv::compare(lv.sky, 255, lv.sky, cv::CMP_GE);
+    }
+    if (prev_flare->empty()) {
+      lv.flare.release();
+    } else {
+      cv::resize(*prev_flare, lv.flare, size, 0, 0, cv::INTER_AREA);
+      cv::compare(lv.flare, 0, lv.flare, cv::CMP_GT);
+    }
+    const std::size_t finer = out.size();
+    MorphologicalReport level_report;
+    detect_level(lv.image, lv.sky, lv.flare, camera, scale, min_box, *lv.state, out,
+                 level_report);
+    ++report.levels_run;
+    // Drop a coarse detection when a finer level's centroid lies in its box.
+    std::size_t kept = finer;
+    for (std::size_t i = finer; i < out.size(); ++i) {
+      const core::PixelBox& b = out[i].box;
+      const bool covered = std::any_of(out.begin(), out.begin() + static_cast<long>(finer),
+                                       [&](const core::Detection& d) {
+                                         return d.centroid_px.x() >= b.x &&
+                                                d.centroid_px.x() < b.x + b.width &&
+                                                d.centroid_px.y() >= b.y &&
+                                                d.centroid_px.y() < b.y + b.height;
+                                       });
+      if (covered) {
+        ++report.coarse_duplicates;
+      } else {
+        out[kept++] = out[i];
+      }
+    }
+    out.resize(kept);
+    report.coarse_detections += static_cast<int>(kept - finer);
+    prev_image = &lv.image;
+    prev_sky = &lv.sky;
+    prev_flare = &lv.flare;
+  }
+  report.detections = static_cast<int>(out.size());
+  return report;
+}
+
+void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sky_mask,
+                                         const cv::Mat& flare_mask,
+                                         const core::CameraModel& camera, int scale, int min_box,
+                                         MorphologicalState& st,
+                                         std::vector<core::Detection>& out,
+                                         MorphologicalReport& report) const {
   // Searched pixels: sky, shrunk by the margin, minus the flare mask.
   if (sky_mask.empty()) {
     st.valid.create(image.size(), CV_8UC1);
@@ -150,6 +233,7 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
   report.dark.rejected_shape = st.blobs.counts().rejected_shape;
   report.dark.dropped_over_max = st.blobs.counts().dropped_over_max;
   for (const Blob& b : blobs) {
+    if (std::max(b.box.width, b.box.height) <= min_box) continue;  // a finer level's size
     core::Detection d = detection_from_blob(b, camera, core::DetectorId::kMorphological);
     if (in_mask(flare_mask, d)) {
       ++report.removed_by_flare_mask;
@@ -179,10 +263,10 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
         continue;
       }
     }
-    out.push_back(d);
+    out.push_back(scale == 1 ? d
+                             : detection_from_blob(upscaled(b, scale), camera,
+                                                   core::DetectorId::kMorphological));
   }
-  report.detections = static_cast<int>(out.size());
-  return report;
 }
 
 }  // namespace aotrack::detectors

@@ -18,6 +18,9 @@
 // whole length, which a compact object the element was chosen for does not. A band of half
 // the element's size along the frame's edge is not searched (the element is cut off there).
 //
+// Larger targets come from the same steps on a downsampled pyramid, each level adding its own
+// size band (MorphologicalParams::pyramid_levels).
+//
 // Only the rows and columns that hold sky are filtered; the morphology runs in row strips in
 // parallel (detectors/strip_morphology.h), bit-identical to cv::morphologyEx.
 //
@@ -28,6 +31,7 @@
 
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
 
@@ -52,7 +56,21 @@ struct MorphologicalReport {
   int rejected_clutter = 0;       // groups failing the local clutter test
   int rejected_size = 0;          // groups much larger than the element (max_size_factor)
   int rejected_isolation = 0;     // groups failing the isolation test (min_peak_fraction)
+  // Coarse levels (MorphologicalParams::pyramid_levels): levels run, the detections they added,
+  // and theirs dropped for a finer level's detection inside the box.
+  int levels_run = 0;
+  int coarse_detections = 0;
+  int coarse_duplicates = 0;
   int detections = 0;
+};
+
+struct MorphologicalState;
+
+// One coarse level of the pyramid (MorphologicalParams::pyramid_levels): its inputs and the
+// detector's buffers at its size.
+struct MorphologicalLevel {
+  cv::Mat image, sky, flare;
+  std::unique_ptr<MorphologicalState> state;
 };
 
 // Per-camera state: buffers only.
@@ -66,6 +84,7 @@ struct MorphologicalState {
   TileNoiseMap noise_white;
   BlobExtractor blobs;
   std::array<std::uint32_t, 256> ring_hist{};
+  std::vector<MorphologicalLevel> levels;  // coarse levels 1, 2, ...
 };
 
 class MorphologicalDetector {
@@ -86,6 +105,13 @@ class MorphologicalDetector {
                                            std::vector<core::Detection>& out) const;
 
  private:
+  // One level: detections of `image` (that level's; `scale` full-resolution px per pixel)
+  // appended to out in full-resolution pixels, rays through `camera`. min_box: the smallest box
+  // side kept at this level [its px] (0: all).
+  void detect_level(const cv::Mat& image, const cv::Mat& sky_mask, const cv::Mat& flare_mask,
+                    const core::CameraModel& camera, int scale, int min_box,
+                    MorphologicalState& st, std::vector<core::Detection>& out,
+                    MorphologicalReport& report) const;
   MorphologicalParams params_;
   cv::Mat close_kernel_;  // the element (for a line pair: its extent, for the size tests)
   cv::Mat open_kernel_;

@@ -80,6 +80,12 @@ struct FlareConfig {
   // 3296 px, as at 1/2 of 1648 px, a ghost of the smallest kind is still ~3 px across.
   int fallback_downsample = 4;
   double sun_prior_range_deg = 6.0;  // with a sun blob, sweep only +- this around its line
+  // Ghosts need a light source: without meta, a frame is searched only when it shows the sun's
+  // disk (sun_disk_min_area_px; one cut by the frame's edge counts). A saturated region at the
+  // edge that is not solid (the sun's halo, bright cloud; their inscribed-radius ratios overlap
+  // on the AOT frames) is not taken as evidence. Off: the paper's image-only search on every
+  // frame.
+  bool image_needs_light_source = true;
   // Sun path: when the sun's predicted image lies in the frame and the window about its line
   // gives no converged line (an attitude error, mostly yaw, turns the line fast when the sun is
   // near the image centre), sweep +- this about the predicted line as the image-only search

@@ -47,6 +47,7 @@ void visit_fields(C& c, V&& v) {
   v("fine_step_deg", c.fine_step_deg);
   v("fallback_downsample", c.fallback_downsample);
   v("sun_prior_range_deg", c.sun_prior_range_deg);
+  v("image_needs_light_source", c.image_needs_light_source);
   v("sun_search_range_deg", c.sun_search_range_deg);
   v("sun_snap_deg", c.sun_snap_deg);
   v("max_sun_outside_fov_deg", c.max_sun_outside_fov_deg);

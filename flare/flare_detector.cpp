@@ -134,6 +134,14 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
     }
   } else {
     const DirectionEstimate est = search_.search(image, c, cfg_, w);
+    if (cfg_.image_needs_light_source && !est.sun) {
+      // No sun in the frame: whatever lies on a line here is not a ghost.
+      FlareResult r = new_result(image, camera, est.alpha_rad, FlareMethod::kImage);
+      r.searched = false;
+      r.no_light_source = true;
+      if (verifier != nullptr) verifier->reset();
+      return r;
+    }
     alpha0 = est.alpha_rad;
     method = est.used_sun_prior ? FlareMethod::kSunInFrame : FlareMethod::kImage;
     if (est.sun) {

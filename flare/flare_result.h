@@ -94,7 +94,10 @@ struct FlareResult {
   bool sun_observed = false;
   // false: the sun path found the sun too far outside the field of view to make flares
   // (FlareConfig::max_sun_outside_fov_deg): nothing searched, no flares, an empty mask.
+  // Also false on the image path when the frame shows no light source
+  // (FlareConfig::image_needs_light_source; no_light_source is then true).
   bool searched = true;
+  bool no_light_source = false;
   std::optional<double> sun_outside_fov_deg;  // sun path: how far outside the field of view
   double window_width_px = 0.0;               // w used for this image size [px]
   Eigen::Vector2d principal_point_px{0, 0};   // c [px]

@@ -17,20 +17,36 @@ using test::run_command;
 
 const std::string kBin = AOTRACK_BINARY;
 
-std::string synthetic_png(test::SyntheticScene& s) {
+// sun_in_frame: the sun's disk 600 px from the centre, else outside the frame (1200 px).
+std::string synthetic_png(test::SyntheticScene& s, bool sun_in_frame = false) {
   s.width = 1648;
   s.height = 1236;
   s.alpha_rad = core::deg2rad(57.0);
-  s.sun_distance_px = 1200;
+  s.sun_distance_px = sun_in_frame ? 600 : 1200;
+  s.sun_disk_radius_px = sun_in_frame ? 70 : 0;
   s.ghosts = test::ghost_chain(0.6);
   const std::string path = ::testing::TempDir() + "aotrack_flare_cli_synthetic.png";
   EXPECT_TRUE(cv::imwrite(path, test::render_scene(s)));
   return path;
 }
 
+// Without meta, ghosts need a light source in the frame: the same chain with the sun outside
+// it is not searched (whatever lies on a line there is not taken for a ghost).
+TEST(FlareCli, DeclaresNoFlareWithoutMetaWhenTheFrameShowsNoLightSource) {
+  test::SyntheticScene s;
+  const std::string png = synthetic_png(s, false);
+  const auto r = run_command(kBin + " flare --image " + png + " --hfov-deg 60");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("method"), "image");
+  EXPECT_FALSE(j.at("searched").get<bool>());
+  EXPECT_TRUE(j.at("no_light_source").get<bool>());
+  EXPECT_TRUE(j.at("flares").empty());
+}
+
 TEST(FlareCli, FindsTheLineOfASyntheticFrameWithoutMeta) {
   test::SyntheticScene s;
-  const std::string png = synthetic_png(s);
+  const std::string png = synthetic_png(s, true);
   const std::string mask = ::testing::TempDir() + "aotrack_flare_cli_mask.png";
   const std::string overlay = ::testing::TempDir() + "aotrack_flare_cli_overlay.png";
   std::filesystem::remove(mask);
@@ -39,7 +55,8 @@ TEST(FlareCli, FindsTheLineOfASyntheticFrameWithoutMeta) {
                              " --overlay " + overlay + " --overlay-width 400");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j.at("method"), "image");
+  EXPECT_EQ(j.at("method"), "sun_in_frame");
+  EXPECT_FALSE(j.at("no_light_source").get<bool>());
   EXPECT_NEAR(j.at("alpha_deg").get<double>(), 57.0, 0.5);
   EXPECT_TRUE(j.at("converged").get<bool>());
   EXPECT_GE(j.at("iterations").get<int>(), 1);

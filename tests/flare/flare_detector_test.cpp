@@ -443,8 +443,12 @@ TEST(FlareDetector, RejectsBloomingAndTheSunDisk) {
 }
 
 // At half and at full 8 MP resolution (the global candidates at 1/2 and at 1/4 of them).
+// The paper's image-only search (image_needs_light_source off): the line of a chain whose sun
+// lies outside the frame.
 TEST(FlareDetector, FallbackFindsTheLineWithoutMeta) {
-  auto det = make_detector();
+  FlareConfig cfg;
+  cfg.image_needs_light_source = false;
+  auto det = make_detector(cfg);
   for (double alpha_true : {8.0, 47.0, 92.0, 133.0, 171.0, 64.0}) {
     const double scale = alpha_true == 64.0 ? 2.0 : 1.0;  // the last one at 3296 x 2472
     test::SyntheticScene s;
@@ -465,6 +469,32 @@ TEST(FlareDetector, FallbackFindsTheLineWithoutMeta) {
     EXPECT_LT(alpha_error_deg(*r, s), 0.5) << "alpha " << alpha_true;
     EXPECT_FALSE(r->sun_px.has_value());
   }
+}
+
+// By default, without meta and without the sun's disk in the frame, nothing is searched: a
+// chain of bright spots through the centre is no evidence of ghosts without a light source (on
+// real frames it was an aircraft's lights and the texture of its fuselage).
+TEST(FlareDetector, WithoutMetaAFrameWithoutTheSunDeclaresNoFlare) {
+  auto det = make_detector();
+  test::SyntheticScene s;
+  s.alpha_rad = deg2rad(47.0);
+  s.sun_distance_px = 1300;
+  s.ghosts = test::ghost_chain(0.6);
+  auto r = det.detect(test::render_scene(s), s.camera(), std::nullopt, nullptr);
+  ASSERT_TRUE(r.ok());
+  EXPECT_FALSE(r->searched);
+  EXPECT_TRUE(r->no_light_source);
+  EXPECT_TRUE(r->flares.empty());
+  EXPECT_TRUE(r->mask.discs.empty());
+  // The same chain with the sun's disk in the frame is searched and declared.
+  s.sun_distance_px = 500;
+  s.sun_disk_radius_px = 70;
+  auto with_sun = det.detect(test::render_scene(s), s.camera(), std::nullopt, nullptr);
+  ASSERT_TRUE(with_sun.ok());
+  EXPECT_TRUE(with_sun->searched);
+  EXPECT_FALSE(with_sun->no_light_source);
+  EXPECT_EQ(with_sun->method, FlareMethod::kSunInFrame);
+  EXPECT_FALSE(with_sun->flares.empty());
 }
 
 TEST(FlareDetector, ProcessesOnlyTheWindowOnTheSunPath) {
