@@ -39,6 +39,13 @@ bool fits_one_target(const Track& t, const LifecycleConfig& life) {
          t.tentative_nis_sum <= life.confirm_max_mean_nis * t.tentative_updates;
 }
 
+// The image-only confirmation's signal test (ImageAttitudeConfig::confirm_min_*).
+bool strong_signal(const Track& t, const ImageAttitudeConfig& c) {
+  if (c.confirm_min_score <= 0.0 && c.confirm_min_contrast_dn <= 0.0) return true;
+  return (c.confirm_min_score > 0.0 && t.score >= c.confirm_min_score) ||
+         (c.confirm_min_contrast_dn > 0.0 && t.contrast >= c.confirm_min_contrast_dn);
+}
+
 // Rank for the duplicate rule: the larger one is kept.
 int keep_rank(const Track& t) {
   if (t.rejected()) return 0;
@@ -98,7 +105,7 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
   associate(w);
   update(w);
   spawn(w);
-  advance_lifecycle(frame.utc_ns);
+  advance_lifecycle(frame.utc_ns, w.source == AttitudeSource::kImage);
   delete_duplicates();
   const bool true_attitude =
       w.source == AttitudeSource::kImu || w.source == AttitudeSource::kImuImage;
@@ -346,7 +353,7 @@ void Tracker::spawn(FrameWork& w) {
   }
 }
 
-void Tracker::advance_lifecycle(core::UtcNs utc_ns) {
+void Tracker::advance_lifecycle(core::UtcNs utc_ns, bool image_only) {
   const LifecycleConfig& life = config_.lifecycle;
   const std::uint64_t window =
       life.confirm_n >= 64 ? ~std::uint64_t{0} : ((std::uint64_t{1} << life.confirm_n) - 1);
@@ -355,7 +362,8 @@ void Tracker::advance_lifecycle(core::UtcNs utc_ns) {
     if (t.status == TrackStatus::kDeleted) continue;
     if (t.status == TrackStatus::kTentative) {
       const bool enough = std::popcount(t.hit_bits & window) >= life.confirm_m;
-      if (enough && fits_one_target(t, life)) {
+      if (enough && fits_one_target(t, life) &&
+          (!image_only || strong_signal(t, config_.image_attitude))) {
         t.status = TrackStatus::kConfirmed;
         t.ever_confirmed = true;
       } else if (t.consecutive_misses >= life.tentative_max_misses ||

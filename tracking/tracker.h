@@ -73,7 +73,9 @@ class Tracker {
   void associate(FrameWork& w);
   void update(FrameWork& w);
   void spawn(FrameWork& w);
-  void advance_lifecycle(core::UtcNs utc_ns);
+  // image_only: the frame's attitude came from the images alone (ImageAttitudeConfig's signal
+  // test applies to the confirmation).
+  void advance_lifecycle(core::UtcNs utc_ns, bool image_only);
   void delete_duplicates();
   // The frame's measurements with attitude R_BN and that attitude's covariance.
   std::vector<Measurement> measurements(const TrackerInput& frame, const Eigen::Matrix3d& R_BN,

@@ -61,6 +61,9 @@ std::vector<std::string> TrackingConfig::validate() const {
   c.positive("image_attitude.unmeasured_sigma_mrad", image_attitude.unmeasured_sigma_mrad, 100.0);
   c.range("image_attitude.registration_floor_mrad", image_attitude.registration_floor_mrad, 0.0,
           100.0);
+  c.range("image_attitude.confirm_min_score", image_attitude.confirm_min_score, 0.0, 1000.0);
+  c.range("image_attitude.confirm_min_contrast_dn", image_attitude.confirm_min_contrast_dn, 0.0,
+          255.0);
   c.positive("gating.gate_chi2", gating.gate_chi2, 1000.0);
   c.positive("gating.max_residual_deg", gating.max_residual_deg, 45.0);
   c.positive("gating.artifact_gate_px", gating.artifact_gate_px, 1000.0);

@@ -73,6 +73,13 @@ struct ImageAttitudeConfig {
   double unmeasured_sigma_mrad = 2.0;
   // Added to each measured rotation's standard error in quadrature, per axis [mrad].
   double registration_floor_mrad = 0.35;
+  // Without those motion tests a tentative track needs a strong signal to be confirmed: its
+  // score (the detections' signal-to-noise ratio, smoothed) at least confirm_min_score, or its
+  // last contrast at least confirm_min_contrast_dn. On the real clips the faint fixed specks of
+  // a clean, compressed sky (6-10 DN at the 6 DN threshold) are most of the false tracks.
+  // 0 and 0: no such test.
+  double confirm_min_score = 15.0;
+  double confirm_min_contrast_dn = 40.0;
 };
 
 struct GatingConfig {

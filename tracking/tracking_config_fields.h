@@ -47,6 +47,8 @@ void visit_fields(C& c, V&& v) {
   v("enabled", c.enabled);
   v("unmeasured_sigma_mrad", c.unmeasured_sigma_mrad);
   v("registration_floor_mrad", c.registration_floor_mrad);
+  v("confirm_min_score", c.confirm_min_score);
+  v("confirm_min_contrast_dn", c.confirm_min_contrast_dn);
 }
 
 template <class C, class V>
