@@ -12,6 +12,7 @@ add_library(aotrack_detectors
   frame_registration.cpp
   differencing_detector.cpp
   horizon_estimate.cpp
+  ground_tether.cpp
 )
 target_link_libraries(aotrack_detectors
   PUBLIC aotrack_core opencv_core opencv_imgproc TBB::tbb

@@ -71,8 +71,12 @@ bool in_mask(const cv::Mat& mask, const core::Detection& d) {
             static_cast<int>(std::lround(d.centroid_px.y())));
 }
 
-double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box, int gap,
-                   int width, std::array<std::uint32_t, 256>& hist) {
+namespace {
+
+// The histogram of the ring between gap and gap + width px outside the box (valid pixels only);
+// the number of pixels counted.
+std::uint64_t ring_histogram(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box,
+                             int gap, int width, std::array<std::uint32_t, 256>& hist) {
   hist.fill(0);
   const cv::Rect inner(box.x - gap, box.y - gap, box.width + 2 * gap, box.height + 2 * gap);
   const cv::Rect outer = cv::Rect(inner.x - width, inner.y - width, inner.width + 2 * width,
@@ -93,8 +97,48 @@ double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::Pixel
       ++n;
     }
   }
+  return n;
+}
+
+}  // namespace
+
+double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box, int gap,
+                   int width, std::array<std::uint32_t, 256>& hist) {
+  const std::uint64_t n = ring_histogram(image, valid, box, gap, width, hist);
   if (n < 16) return -1.0;
   return (histogram_quantile(hist, n, 0.75) - histogram_quantile(hist, n, 0.25)) / 1.349;
+}
+
+double quantile_in(const cv::Mat& image, const cv::Mat& valid, const cv::Rect& window, double q,
+                   std::array<std::uint32_t, 256>& hist) {
+  hist.fill(0);
+  const cv::Rect w = window & cv::Rect(0, 0, image.cols, image.rows);
+  std::uint64_t n = 0;
+  for (int yy = w.y; yy < w.y + w.height; ++yy) {
+    const std::uint8_t* row = image.ptr<std::uint8_t>(yy);
+    const std::uint8_t* m = valid.empty() ? nullptr : valid.ptr<std::uint8_t>(yy);
+    for (int xx = w.x; xx < w.x + w.width; ++xx) {
+      if (m != nullptr && m[xx] == 0) continue;
+      ++hist[row[xx]];
+      ++n;
+    }
+  }
+  return n == 0 ? -1.0 : histogram_quantile(hist, n, q);
+}
+
+int extreme_in(const cv::Mat& image, const cv::Mat& valid, const cv::Rect& window, bool darkest) {
+  const cv::Rect w = window & cv::Rect(0, 0, image.cols, image.rows);
+  int best = -1;
+  for (int yy = w.y; yy < w.y + w.height; ++yy) {
+    const std::uint8_t* row = image.ptr<std::uint8_t>(yy);
+    const std::uint8_t* m = valid.empty() ? nullptr : valid.ptr<std::uint8_t>(yy);
+    for (int xx = w.x; xx < w.x + w.width; ++xx) {
+      if (m != nullptr && m[xx] == 0) continue;
+      const int v = row[xx];
+      if (best < 0 || (darkest ? v < best : v > best)) best = v;
+    }
+  }
+  return best;
 }
 
 int local_range(const cv::Mat& image, const cv::Mat& valid, int x, int y, int r) {

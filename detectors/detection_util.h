@@ -34,6 +34,13 @@ bool in_mask(const cv::Mat& mask, const core::Detection& d);
 double ring_spread(const cv::Mat& image, const cv::Mat& valid, const core::PixelBox& box, int gap,
                    int width, std::array<std::uint32_t, 256>& hist);
 
+// The q-quantile [DN] of `image`'s valid pixels in the window, clipped to the frame; negative
+// when none qualifies. `hist` is a caller-owned scratch.
+double quantile_in(const cv::Mat& image, const cv::Mat& valid, const cv::Rect& window, double q,
+                   std::array<std::uint32_t, 256>& hist);
+// The darkest (or brightest) valid pixel of `image` in the window, clipped to the frame; -1 when
+// none qualifies.
+int extreme_in(const cv::Mat& image, const cv::Mat& valid, const cv::Rect& window, bool darkest);
 // max - min [DN] of `image` over the (2r+1)^2 window centred on (x, y), clipped to the frame,
 // counting only pixels where `valid` is non-zero (all when empty); 0 when none qualifies.
 int local_range(const cv::Mat& image, const cv::Mat& valid, int x, int y, int r);

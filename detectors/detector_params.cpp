@@ -71,6 +71,11 @@ std::vector<std::string> MorphologicalParams::validate() const {
   if (max_size_factor != 0) c.range("max_size_factor", max_size_factor, 1, 100);
   c.range("min_peak_fraction", min_peak_fraction, 0, 1);
   c.range("pyramid_levels", pyramid_levels, 0, 6);
+  c.range("pyramid_min_edge_ratio", pyramid_min_edge_ratio, 0, 1);
+  c.range("pyramid_dark_sky_quantile", pyramid_dark_sky_quantile, 0, 0.5);
+  c.range("tether.min_step_dn", tether.min_step_dn, 1, 255);
+  c.range("tether.min_fraction", tether.min_fraction, 0.1, 1);
+  c.range("tether.max_drop_px", tether.max_drop_px, 1, 100000);
   if (pyramid_levels > 0 && max_size_factor == 0) {
     c.fail("pyramid_levels > 0 needs the size test (max_size_factor > 0): each level adds the "
            "sizes the finer one drops");

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "detectors/ground_tether.h"
+
 namespace aotrack::detectors {
 
 enum class ElementShape { kRect, kEllipse, kCross, kLinePair };
@@ -82,9 +84,27 @@ struct MorphologicalParams {
   // own size band, those the finer level's size test dropped: a box larger than half the size
   // limit at that level, i.e. (S 2^(l-1), S 2^l] full-resolution px with S = max_size_factor x
   // the element (30 px; up to 480 px with 4 levels). A level whose image would be narrower than
-  // 8 elements is skipped, and a detection is dropped when a finer level's lies in its box.
+  // 8 elements is skipped. Coarse levels do not merge neighbouring components (blobs.
+  // merge_radius_px), and a coarse detection replaces the finer ones inside its box (pieces of
+  // it: a wing, a rotor).
   // Needs the size test (max_size_factor > 0). 0: full resolution only; 0..6.
   int pyramid_levels = 4;
+  // Bright objects on the coarse levels too. Off: large bright blobs in the sky are clouds far
+  // more often than sunlit aircraft (on the simulator's cumulus they were two thirds of the false
+  // tracks with it on); a large aircraft against the sky is darker than it nearly always.
+  bool pyramid_bright = false;
+  // A coarse-level object must have a sharp outline: its largest step between neighbouring
+  // pixels of the level at least this fraction of its contrast (a darker patch of overcast
+  // fades out over many pixels: 0.35-0.45 on the AOT frames, the helicopters 0.7-1.8).
+  // 0 turns it off; 0..1.
+  double pyramid_min_edge_ratio = 0.6;
+  // A coarse-level dark object must reach below this quantile of the searched sky's grey levels
+  // (a gap between bright clouds is the sky itself, no darker than it). 0 turns it off; 0..0.5.
+  double pyramid_dark_sky_quantile = 0.1;
+  // Tops of masts, poles and trees above the horizon (detectors/ground_tether.h): a detection
+  // joined to the ground below it by a thin body is dropped. Needs a sky mask.
+  bool reject_tethered = true;
+  TetherParams tether;
   // Isolation test: a compact object's top-hat peak is most of the image's grey-level range
   // (max - min) over its box grown by isolation_margin_px, while a piece of a larger structure
   // (a cloud's protrusion or wisp, the rim of a gap between strips) responds with a part of

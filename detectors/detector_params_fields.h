@@ -55,6 +55,14 @@ void visit_fields(C& c, V&& v) {
 }
 
 template <class C, class V>
+requires std::same_as<std::remove_const_t<C>, TetherParams>
+void visit_fields(C& c, V&& v) {
+  v("min_step_dn", c.min_step_dn);
+  v("min_fraction", c.min_fraction);
+  v("max_drop_px", c.max_drop_px);
+}
+
+template <class C, class V>
 requires std::same_as<std::remove_const_t<C>, BlobParams>
 void visit_fields(C& c, V&& v) {
   v("min_area_px", c.min_area_px);
@@ -79,6 +87,11 @@ void visit_fields(C& c, V&& v) {
   v("clutter_ring_px", c.clutter_ring_px);
   v("max_size_factor", c.max_size_factor);
   v("pyramid_levels", c.pyramid_levels);
+  v("pyramid_bright", c.pyramid_bright);
+  v("pyramid_min_edge_ratio", c.pyramid_min_edge_ratio);
+  v("pyramid_dark_sky_quantile", c.pyramid_dark_sky_quantile);
+  v("reject_tethered", c.reject_tethered);
+  v("tether", c.tether);
   v("min_peak_fraction", c.min_peak_fraction);
   v("isolation_margin_px", c.isolation_margin_px);
   v("strips", c.strips);

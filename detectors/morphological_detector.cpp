@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "detectors/ground_tether.h"
+
 namespace aotrack::detectors {
 namespace {
 
@@ -51,6 +53,23 @@ void top_hat(StripMorphology& morph, const cv::Mat& image, cv::Mat& dst, int op,
   } else {
     morph.apply_line_pair(image, dst, op, lines[0], lines[1], strips, region);
   }
+}
+
+// The largest grey-level step between neighbouring pixels (across rows or columns) inside the
+// box [DN]: an object's outline is sharp, a darker patch of cloud fades out over many pixels.
+double max_step_in(const cv::Mat& image, const core::PixelBox& box) {
+  const cv::Rect r = cv::Rect(box.x, box.y, box.width, box.height) &
+                     cv::Rect(0, 0, image.cols, image.rows);
+  int best = 0;
+  for (int y = r.y; y < r.y + r.height; ++y) {
+    const std::uint8_t* row = image.ptr<std::uint8_t>(y);
+    const std::uint8_t* below = y + 1 < image.rows ? image.ptr<std::uint8_t>(y + 1) : nullptr;
+    for (int x = r.x; x < r.x + r.width; ++x) {
+      if (x + 1 < image.cols) best = std::max(best, std::abs(row[x + 1] - row[x]));
+      if (below != nullptr) best = std::max(best, std::abs(below[x] - row[x]));
+    }
+  }
+  return best;
 }
 
 // A blob of a level downsampled by `f`, in full-resolution pixels (each coarse pixel covers
@@ -130,25 +149,26 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
     detect_level(lv.image, lv.sky, lv.flare, camera, scale, min_box, *lv.state, out,
                  level_report);
     ++report.levels_run;
-    // Drop a coarse detection when a finer level's centroid lies in its box.
-    std::size_t kept = finer;
+    // A coarse detection is an object larger than the finer levels could take whole: the finer
+    // detections whose centroid lies in its box are its pieces (a wing, a rotor) and give way.
+    const auto inside = [](const core::Detection& d, const core::PixelBox& b) {
+      return d.centroid_px.x() >= b.x && d.centroid_px.x() < b.x + b.width &&
+             d.centroid_px.y() >= b.y && d.centroid_px.y() < b.y + b.height;
+    };
+    std::vector<char> piece(finer, 0);
     for (std::size_t i = finer; i < out.size(); ++i) {
-      const core::PixelBox& b = out[i].box;
-      const bool covered = std::any_of(out.begin(), out.begin() + static_cast<long>(finer),
-                                       [&](const core::Detection& d) {
-                                         return d.centroid_px.x() >= b.x &&
-                                                d.centroid_px.x() < b.x + b.width &&
-                                                d.centroid_px.y() >= b.y &&
-                                                d.centroid_px.y() < b.y + b.height;
-                                       });
-      if (covered) {
-        ++report.coarse_duplicates;
-      } else {
-        out[kept++] = out[i];
-      }
+      for (std::size_t j = 0; j < finer; ++j) piece[j] = piece[j] || inside(out[j], out[i].box);
     }
+    std::size_t kept = 0;
+    for (std::size_t j = 0; j < out.size(); ++j) {
+      if (j < finer && piece[j]) {
+        ++report.coarse_replaced;
+        continue;
+      }
+      out[kept++] = out[j];
+    }
+    report.coarse_detections += static_cast<int>(out.size() - finer);
     out.resize(kept);
-    report.coarse_detections += static_cast<int>(kept - finer);
     prev_image = &lv.image;
     prev_sky = &lv.sky;
     prev_flare = &lv.flare;
@@ -163,6 +183,12 @@ void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sk
                                          MorphologicalState& st,
                                          std::vector<core::Detection>& out,
                                          MorphologicalReport& report) const {
+  // A coarse level sees a large object whole: its components are not merged with neighbours
+  // (which would join a chain of small ghosts or cloud specks into one large "object").
+  BlobParams blob_params = params_.blobs;
+  if (scale > 1) blob_params.merge_radius_px = 0.0;
+  TetherParams tether = params_.tether;
+  tether.max_drop_px = std::max(1, tether.max_drop_px / scale);
   // Searched pixels: sky, shrunk by the margin, minus the flare mask.
   if (sky_mask.empty()) {
     st.valid.create(image.size(), CV_8UC1);
@@ -209,10 +235,10 @@ void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sk
       cv::bitwise_and(b, st.valid(region), b);
       st.noise_black.estimate(st.black, st.valid, cv::Mat(), region, params_.noise,
                               NoiseModel::kUpperTail);
-      st.blobs.add(st.black, cv::Mat(), st.noise_black, params_.blobs, core::Polarity::kDark);
+      st.blobs.add(st.black, cv::Mat(), st.noise_black, blob_params, core::Polarity::kDark);
       report.dark = st.blobs.counts();
     }
-    if (params_.detect_bright) {
+    if (params_.detect_bright && (scale == 1 || params_.pyramid_bright)) {
       top_hat(st.morph, image, st.white, cv::MORPH_TOPHAT, open_kernel_, open_lines_, strips,
               region);
       cv::Mat w = st.white(region);
@@ -220,7 +246,7 @@ void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sk
       st.noise_white.estimate(st.white, st.valid, cv::Mat(), region, params_.noise,
                               NoiseModel::kUpperTail);
       const BlobCounts before = st.blobs.counts();
-      st.blobs.add(st.white, cv::Mat(), st.noise_white, params_.blobs, core::Polarity::kBright);
+      st.blobs.add(st.white, cv::Mat(), st.noise_white, blob_params, core::Polarity::kBright);
       const BlobCounts& after = st.blobs.counts();
       report.bright.candidates = after.candidates - before.candidates;
       report.bright.clutter_pixels = after.clutter_pixels - before.clutter_pixels;
@@ -228,7 +254,14 @@ void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sk
       report.bright.components = after.components - before.components;
     }
   }
-  const std::vector<Blob>& blobs = st.blobs.finish(params_.blobs);
+  const std::vector<Blob>& blobs = st.blobs.finish(blob_params);
+  // Coarse levels: the searched sky's low quantile, below which a large dark object must reach
+  // (a gap between bright clouds shows the sky itself: no darker than it).
+  double sky_low = -1.0;
+  if (scale > 1 && params_.pyramid_dark_sky_quantile > 0 && !region.empty()) {
+    sky_low = quantile_in(image, st.valid, region, params_.pyramid_dark_sky_quantile,
+                          st.ring_hist);
+  }
   // Grouping counts belong to both responses together; they are reported with the dark ones.
   report.dark.rejected_shape = st.blobs.counts().rejected_shape;
   report.dark.dropped_over_max = st.blobs.counts().dropped_over_max;
@@ -250,7 +283,16 @@ void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sk
     if (params_.min_peak_fraction > 0) {
       const int g = params_.isolation_margin_px;
       const cv::Rect window(b.box.x - g, b.box.y - g, b.box.width + 2 * g, b.box.height + 2 * g);
-      if (d.contrast < params_.min_peak_fraction * range_in(image, st.valid, window)) {
+      // On a coarse level a dark object is large and has bright structure of its own (a glint
+      // on a canopy, a lit rotor): the range runs from its darkest pixel to the window's 90 %
+      // point, the sky around it, not to that glint.
+      double range = range_in(image, st.valid, window);
+      if (scale > 1 && b.polarity == core::Polarity::kDark) {
+        const double high = quantile_in(image, st.valid, window, 0.9, st.ring_hist);
+        const int darkest = extreme_in(image, st.valid, window, true);
+        if (high >= 0 && darkest >= 0) range = std::max(0.0, high - darkest);
+      }
+      if (d.contrast < params_.min_peak_fraction * range) {
         ++report.rejected_isolation;
         continue;
       }
@@ -262,6 +304,23 @@ void MorphologicalDetector::detect_level(const cv::Mat& image, const cv::Mat& sk
         ++report.rejected_clutter;
         continue;
       }
+    }
+    if (sky_low >= 0 && b.polarity == core::Polarity::kDark) {
+      const cv::Rect box(b.box.x, b.box.y, b.box.width, b.box.height);
+      const int darkest = extreme_in(image, st.valid, box, true);
+      if (darkest < 0 || darkest >= sky_low) {
+        ++report.rejected_diffuse;
+        continue;
+      }
+    }
+    if (scale > 1 && params_.pyramid_min_edge_ratio > 0 &&
+        max_step_in(image, b.box) < params_.pyramid_min_edge_ratio * d.contrast) {
+      ++report.rejected_diffuse;
+      continue;
+    }
+    if (params_.reject_tethered && tethered_to_ground(image, sky_mask, d, tether)) {
+      ++report.rejected_tethered;
+      continue;
     }
     out.push_back(scale == 1 ? d
                              : detection_from_blob(upscaled(b, scale), camera,

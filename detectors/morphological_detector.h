@@ -56,11 +56,14 @@ struct MorphologicalReport {
   int rejected_clutter = 0;       // groups failing the local clutter test
   int rejected_size = 0;          // groups much larger than the element (max_size_factor)
   int rejected_isolation = 0;     // groups failing the isolation test (min_peak_fraction)
+  int rejected_tethered = 0;      // tops of masts, poles, trees (reject_tethered)
+  // Coarse-level groups without a sharp outline, or dark ones no darker than the sky.
+  int rejected_diffuse = 0;
   // Coarse levels (MorphologicalParams::pyramid_levels): levels run, the detections they added,
-  // and theirs dropped for a finer level's detection inside the box.
+  // and the finer detections inside a coarse one's box that it replaced (its pieces).
   int levels_run = 0;
   int coarse_detections = 0;
-  int coarse_duplicates = 0;
+  int coarse_replaced = 0;
   int detections = 0;
 };
 

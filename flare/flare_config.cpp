@@ -66,6 +66,7 @@ std::vector<std::string> FlareConfig::validate() const {
     e.push_back("fine_step_deg: must not exceed coarse_step_deg");
   check_range(e, "fallback_downsample", fallback_downsample, 1, 8);
   check_range(e, "sun_prior_range_deg", sun_prior_range_deg, 0.0, 90.0);
+  check_range(e, "light_source_min_area_px", light_source_min_area_px, 1.0, 1e9);
   check_range(e, "sun_search_range_deg", sun_search_range_deg, 0.0, 90.0);
   check_range(e, "sun_snap_deg", sun_snap_deg, 0.0, 45.0);
   check_range(e, "cut_fit_weight", cut_fit_weight, 0.0, 1.0);

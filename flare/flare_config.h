@@ -81,11 +81,16 @@ struct FlareConfig {
   int fallback_downsample = 4;
   double sun_prior_range_deg = 6.0;  // with a sun blob, sweep only +- this around its line
   // Ghosts need a light source: without meta, a frame is searched only when it shows the sun's
-  // disk (sun_disk_min_area_px; one cut by the frame's edge counts). A saturated region at the
+  // disk (light_source_min_area_px; one cut by the frame's edge counts). A saturated region at the
   // edge that is not solid (the sun's halo, bright cloud; their inscribed-radius ratios overlap
   // on the AOT frames) is not taken as evidence. Off: the paper's image-only search on every
   // frame.
   bool image_needs_light_source = true;
+  // The disk must be at least this large to count as the light source [px^2 at the reference
+  // width]: the sun blooms to hundreds of pixels across on the AOT frames (33 000-180 000 px^2
+  // at 2448 px, where this limit is 7 700), while saturated cumulus tops that pass the
+  // solidity test are 5 000-6 000.
+  double light_source_min_area_px = 14000.0;
   // Sun path: when the sun's predicted image lies in the frame and the window about its line
   // gives no converged line (an attitude error, mostly yaw, turns the line fast when the sun is
   // near the image centre), sweep +- this about the predicted line as the image-only search

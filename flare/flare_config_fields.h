@@ -48,6 +48,7 @@ void visit_fields(C& c, V&& v) {
   v("fallback_downsample", c.fallback_downsample);
   v("sun_prior_range_deg", c.sun_prior_range_deg);
   v("image_needs_light_source", c.image_needs_light_source);
+  v("light_source_min_area_px", c.light_source_min_area_px);
   v("sun_search_range_deg", c.sun_search_range_deg);
   v("sun_snap_deg", c.sun_snap_deg);
   v("max_sun_outside_fov_deg", c.max_sun_outside_fov_deg);

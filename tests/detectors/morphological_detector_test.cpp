@@ -368,6 +368,41 @@ TEST(MorphologicalDetector, DetectionFieldsAreConsistent) {
   EXPECT_LT(d.pixel.x(), d.box.x + d.box.width);
 }
 
+// Targets of every size against a clear sky: an aircraft from a few pixels to a sixth of the
+// frame is detected once, near its centre; without the pyramid only the small ones are.
+TEST(MorphologicalDetector, ThePyramidDetectsLargeTargetsOnce) {
+  SceneSpec s;
+  s.width = 1280;
+  s.height = 960;
+  const core::CameraModel cam = camera_for(s.width, s.height);
+  MorphologicalParams no_pyramid;
+  no_pyramid.pyramid_levels = 0;
+  const MorphologicalDetector with{MorphologicalParams{}}, without{no_pyramid};
+  for (const double span : {6.0, 20.0, 45.0, 100.0, 200.0}) {
+    s.seed = 11 + static_cast<unsigned>(span);
+    cv::Mat img, sky;
+    test::draw_background(s, img, sky);
+    const cv::Point2d target(601.7, 433.2);
+    test::draw_aircraft(img, target, span, 60.0, 0.2);
+    const cv::Mat frame = test::finish_frame(img, 1.5, s.seed);
+    MorphologicalState st;
+    std::vector<core::Detection> dets;
+    auto r = with.detect(frame, cv::Mat(), cv::Mat(), cam, st, dets);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    EXPECT_EQ(r->levels_run, 3) << "1280 px: levels 1-3 (level 4 would be 80 px wide)";
+    EXPECT_EQ(dets.size(), 1u) << "span " << span;
+    EXPECT_TRUE(found(dets, target, std::max(3.0, 0.15 * span))) << "span " << span;
+    for (const auto& d : dets) {
+      EXPECT_GE(d.size_px, 0.3 * span) << "span " << span;
+      EXPECT_NEAR(d.ray_cam.norm(), 1.0, 1e-12);
+    }
+    MorphologicalState st0;
+    std::vector<core::Detection> dets0;
+    ASSERT_TRUE(without.detect(frame, cv::Mat(), cv::Mat(), cam, st0, dets0).ok());
+    EXPECT_EQ(found(dets0, target, std::max(3.0, 0.15 * span)), span < 30.0) << "span " << span;
+  }
+}
+
 TEST(MorphologicalDetector, RejectsBadInputsWithNamedErrors) {
   const MorphologicalDetector det{MorphologicalParams{}};
   MorphologicalState st;
@@ -391,6 +426,11 @@ TEST(MorphologicalDetector, RejectsBadInputsWithNamedErrors) {
   ASSERT_EQ(errors.size(), 2u);
   EXPECT_NE(errors[0].find("close_element.width_px"), std::string::npos);
   EXPECT_NE(errors[1].find("noise.k_sigma"), std::string::npos);
+  MorphologicalParams no_size_test;
+  no_size_test.max_size_factor = 0;
+  const auto e2 = no_size_test.validate();
+  ASSERT_EQ(e2.size(), 1u);
+  EXPECT_NE(e2[0].find("pyramid_levels"), std::string::npos);
 }
 
 }  // namespace

@@ -488,7 +488,7 @@ TEST(FlareDetector, WithoutMetaAFrameWithoutTheSunDeclaresNoFlare) {
   EXPECT_TRUE(r->mask.discs.empty());
   // The same chain with the sun's disk in the frame is searched and declared.
   s.sun_distance_px = 500;
-  s.sun_disk_radius_px = 70;
+  s.sun_disk_radius_px = 90;
   auto with_sun = det.detect(test::render_scene(s), s.camera(), std::nullopt, nullptr);
   ASSERT_TRUE(with_sun.ok());
   EXPECT_TRUE(with_sun->searched);

@@ -8,6 +8,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -43,7 +45,9 @@ class FrameChainTest : public ::testing::Test {
   static void TearDownTestSuite() { fs::remove_all(root_); }
 
   // Every frame set through the chain's steps on this thread; the tracks as JSON lines.
-  static std::vector<std::string> run_steps(const PipelineOptions& opt, PipelineRunStats* stats) {
+  // without_meta: every frame as if the recording had no nav and no attitude.
+  static std::vector<std::string> run_steps(const PipelineOptions& opt, PipelineRunStats* stats,
+                                            bool without_meta = false) {
     auto seq = sequence::load_sequence(root_ / "seq");
     EXPECT_TRUE(seq.ok());
     auto chain = FrameChain::create(*seq, opt);
@@ -53,7 +57,12 @@ class FrameChainTest : public ::testing::Test {
     for (std::size_t row = 0; row < (*chain)->size(); ++row) {
       FrameSet set = (*chain)->make_set(row);
       EXPECT_TRUE((*chain)->decode(set).ok());
-      EXPECT_TRUE((*chain)->prepare(set, feed.at(set.utc_ns)).ok());
+      core::FrameMeta meta = feed.at(set.utc_ns);
+      if (without_meta) {
+        meta.nav_valid = false;
+        meta.attitude_valid = false;
+      }
+      EXPECT_TRUE((*chain)->prepare(set, meta).ok());
       EXPECT_TRUE((*chain)->detect_morph(set).ok());
       EXPECT_TRUE((*chain)->detect_diff(set).ok());
       auto out = (*chain)->track(set);
@@ -89,6 +98,42 @@ TEST_F(FrameChainTest, TracksTheIntruderAndTheRunnerGivesTheSameTracks) {
     for (std::string l; std::getline(in, l);) runner.push_back(l);
     EXPECT_EQ(runner, lines);
   }
+}
+
+// The same encounter as a recording without nav and attitude (a video from a camera alone): the
+// images' rotation stabilises the frames, the image's own horizon gives the sky, and the intruder
+// is tracked where the meta run tracks it.
+TEST_F(FrameChainTest, TracksTheIntruderWithoutNavOrAttitude) {
+  PipelineRunStats with_stats, without_stats;
+  const std::vector<std::string> with = run_steps(PipelineOptions{}, &with_stats);
+  const std::vector<std::string> without = run_steps(PipelineOptions{}, &without_stats, true);
+  EXPECT_EQ(without_stats.frames_image_attitude, 51);
+  EXPECT_EQ(without_stats.frames_image_sky, 51);
+  EXPECT_EQ(with_stats.frames_image_attitude, 0);
+  // The meta run's valid pixels per frame, then the image run's valid tracks near them.
+  std::map<std::int64_t, std::vector<Eigen::Vector2d>> meta_pixels;
+  for (const auto& l : with) {
+    auto t = tracking::track_from_json(nlohmann::json::parse(l), "meta run");
+    ASSERT_TRUE(t.ok());
+    if (t->valid && t->pixel) meta_pixels[t->frame_index].push_back(*t->pixel);
+  }
+  ASSERT_FALSE(meta_pixels.empty());
+  int valid = 0, near_meta_track = 0;
+  for (const auto& l : without) {
+    auto t = tracking::track_from_json(nlohmann::json::parse(l), "image run");
+    ASSERT_TRUE(t.ok());
+    EXPECT_EQ(t->attitude_source, tracking::AttitudeSource::kImage);
+    if (!t->valid || !t->pixel) continue;
+    ++valid;
+    for (const auto& p : meta_pixels[t->frame_index]) {
+      if ((p - *t->pixel).norm() < 3.0) {
+        ++near_meta_track;
+        break;
+      }
+    }
+  }
+  EXPECT_GT(valid, 0) << "no valid track without meta";
+  EXPECT_GE(near_meta_track, static_cast<int>(meta_pixels.size()) / 2);
 }
 
 TEST_F(FrameChainTest, TheAlgorithmParametersReachTheStages) {

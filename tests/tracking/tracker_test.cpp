@@ -168,7 +168,7 @@ TEST(Tracker, WithoutAttitudeTheImagesRotationStabilisesTheTrack) {
     const Eigen::Vector2d px = pixel_of(cam, m, target);
     m.attitude_valid = false;
     m.nav_valid = false;
-    TrackerInput in = frame_input(k, m, cam, {detection_at(cam, px)});
+    TrackerInput in = frame_input(k, m, cam, {detection_at(cam, px, 30.0)});
     if (k > 0) {
       ImageRotation ir;
       ir.previous_frame_index = k - 1;
@@ -189,7 +189,9 @@ TEST(Tracker, WithoutAttitudeTheImagesRotationStabilisesTheTrack) {
     EXPECT_EQ(t.id, id);
     EXPECT_EQ(t.attitude_source, AttitudeSource::kImage);
     EXPECT_LT(angle_between(t.bearing_ned, *first_bearing), 1e-3) << "frame " << k;
-    if (k >= 4) EXPECT_TRUE(t.valid) << "frame " << k;
+    if (k >= 4) {
+      EXPECT_TRUE(t.valid) << "frame " << k;
+    }
   }
 }
 
@@ -206,7 +208,7 @@ TEST(Tracker, ATargetKeptCentredIsNotRejectedAsStaticWithoutAttitude) {
       core::FrameMeta m = meta_at(kT0 + k * kFrameNs, core::EulerZYX::from_deg(0, 0, 0.2 * k),
                                   ownship_at(0.1 * k));
       m.attitude_valid = with_source;
-      TrackerInput in = frame_input(k, m, cam, {detection_at(cam, centre)});
+      TrackerInput in = frame_input(k, m, cam, {detection_at(cam, centre, 30.0)});
       if (k > 0) {
         ImageRotation ir;
         ir.previous_frame_index = k - 1;
@@ -232,6 +234,27 @@ TEST(Tracker, ATargetKeptCentredIsNotRejectedAsStaticWithoutAttitude) {
 
 // The stabilised frame and NED are different frames of reference: when the attitude source
 // comes back (or goes away) the tracks restart instead of jumping.
+// Without an attitude source a faint track is not confirmed (ImageAttitudeConfig's signal
+// test): the detector's threshold-level specks of a clean sky; a strong one is.
+TEST(Tracker, WithoutAttitudeOnlyAStrongSignalIsConfirmed) {
+  for (const double score : {8.0, 30.0}) {
+    Tracker tracker(small_config());
+    Script s;
+    bool valid = false;
+    for (int k = 0; k < 10; ++k) {
+      TrackerInput in = s.frame(k, false);
+      in.meta.attitude_valid = false;
+      core::Detection d = detection_at(s.cam, Eigen::Vector2d(700.0, 400.0), score);
+      d.contrast = 10.0;
+      in.cameras[0].detections.push_back(d);
+      auto r = tracker.process(in);
+      ASSERT_TRUE(r.ok());
+      for (const auto& t : r->tracks) valid = valid || t.valid;
+    }
+    EXPECT_EQ(valid, score > 15.0) << "score " << score;
+  }
+}
+
 TEST(Tracker, ASwitchBetweenImageAndSourceAttitudeRestartsTheTracks) {
   Tracker tracker(small_config());
   Script s;
