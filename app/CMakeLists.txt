@@ -8,6 +8,7 @@ add_library(aotrack_app_commands
   flare_command.cpp
   eval_flare_command.cpp
   eval_detections_command.cpp
+  eval_boxes_command.cpp
   sim_command.cpp
   import_command.cpp
   info_command.cpp

@@ -1,6 +1,6 @@
 // `aotrack eval`: score tracks against a sequence's truth (`eval tracks`), the paper's Table I
-// over the scenario library (`eval suite`), the flare stage (`eval flare`) and the detectors
-// (`eval detections`).
+// over the scenario library (`eval suite`), the flare stage (`eval flare`), the detectors
+// (`eval detections`) and tracks against the labelled boxes of real footage (`eval boxes`).
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "app/command.h"
+#include "app/eval_boxes_command.h"
 #include "app/eval_detections_command.h"
 #include "app/eval_flare_command.h"
 #include "config/algorithm_config.h"
@@ -123,8 +124,11 @@ CommandAction add_eval_command(CLI::App& app) {
 
   auto flare_action = add_eval_flare_subcommand(*cmd);
   auto detections_action = add_eval_detections_subcommand(*cmd);
-  return [cmd, tr, su, a, s, scenarios, out, algorithms_file, flare_action, detections_action]() {
+  auto boxes_action = add_eval_boxes_subcommand(*cmd);
+  return [cmd, tr, su, a, s, scenarios, out, algorithms_file, flare_action, detections_action,
+          boxes_action]() {
     if (auto code = flare_action()) return *code;
+    if (auto code = boxes_action()) return *code;
     if (auto code = detections_action()) return *code;
     if (tr->parsed()) return run_tracks(*a);
     if (su->parsed()) {
@@ -156,7 +160,7 @@ CommandAction add_eval_command(CLI::App& app) {
       return kExitOk;
     }
     return usage_error(cmd->get_name(),
-                       "a subcommand is required: tracks, suite, flare or detections");
+                       "a subcommand is required: tracks, suite, flare, detections or boxes");
   };
 }
 

@@ -4,6 +4,7 @@ add_library(aotrack_capture
   log_import.cpp
   g1000_import.cpp
   ulog_import.cpp
+  video_import.cpp
   nmea.cpp
   attitude_datagram.cpp
   udp_meta_input.cpp

@@ -40,7 +40,16 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
         best_k = k;
       }
     }
-    if (best >= min_step_dn) {
+    // The split must be a step, not a trend: across a band of h/10 rows on either side of it
+    // the change must still be min_step_dn (a smooth sky gradient gives the same global
+    // difference at every split, and no local one).
+    const int band = std::max(2, h / 10);
+    const int lo = std::max(0, best_k - band), hi = std::min(h, best_k + band);
+    const double local = best_k > lo && hi > best_k
+                             ? (cum[static_cast<std::size_t>(best_k)] - cum[static_cast<std::size_t>(lo)]) / (best_k - lo) -
+                                   (cum[static_cast<std::size_t>(hi)] - cum[static_cast<std::size_t>(best_k)]) / (hi - best_k)
+                             : 0.0;
+    if (best >= min_step_dn && local >= min_step_dn) {
       xs.push_back(x);
       ys.push_back(best_k);
       col_row[static_cast<std::size_t>(x)] = best_k;

@@ -4,7 +4,8 @@
 // On a copy downsampled to ~300 px width, a per-pixel "sky-likeness" F = brightness - 2 x local
 // texture (|Laplacian|, smoothed) is split per column at the row that maximises
 // mean(F above) - mean(F below) (one change point per column; sky above, ground below). Columns
-// whose best split is weaker than min_step_dn have no horizon. Of the lines through pairs of
+// whose best split is weaker than min_step_dn, or is no step across h/10 rows on either side
+// (a smooth gradient of the sky), have no horizon. Of the lines through pairs of
 // split rows, the one most rows agree with (within max(2, 1 % of the height) small pixels) is
 // refitted to them: if at least 60 % of the rows agree, the horizon is that line (sea, plains, a
 // tilted camera; columns whose split went to sea glint or the sun's halo are its outliers),

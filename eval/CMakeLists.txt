@@ -9,6 +9,7 @@ add_library(aotrack_eval
   flare_evaluation.cpp
   flare_plots.cpp
   detection_evaluation.cpp
+  box_evaluation.cpp
 )
 target_link_libraries(aotrack_eval
   PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_pipeline aotrack_tracking nlohmann_json::nlohmann_json opencv_core

@@ -11,6 +11,7 @@ add_library(aotrack_sequence
   frame_reader.cpp
   sequence_check.cpp
   replay_schedule.cpp
+  truth_boxes.cpp
 )
 target_link_libraries(aotrack_sequence
   PUBLIC aotrack_core aotrack_config opencv_core

@@ -48,9 +48,11 @@ struct TruthSpec {
   std::filesystem::path visibility;    // truth/visibility.csv
   // Folder with one subfolder per camera id holding {index:06}.png, 8-bit, 255 = sky, 0 = not.
   std::filesystem::path sky_mask;
+  // Labelled boxes of real footage (sequence/truth_boxes.h), e.g. truth/boxes.csv.
+  std::filesystem::path boxes;
   bool any() const {
     return !ownship.empty() || !intruders.empty() || !flare.empty() || !flare_ghosts.empty() ||
-           !visibility.empty() || !sky_mask.empty();
+           !visibility.empty() || !sky_mask.empty() || !boxes.empty();
   }
 };
 

@@ -176,7 +176,7 @@ core::Result<sequence::SequenceDescription> sequence_from_root(const YAML::Node&
   if (m.has("truth")) {
     config::YamlMap tr(m.get("truth"), file, "truth");
     AOTRACK_CHECK(tr.require_map());
-    tr.allow({"ownship", "intruders", "flare", "flare_ghosts", "visibility", "sky_mask"});
+    tr.allow({"ownship", "intruders", "flare", "flare_ghosts", "visibility", "sky_mask", "boxes"});
     auto path_of = [&](const char* k, fs::path& out) -> core::Status {
       auto v = tr.opt_text(k);
       if (!v) return v.error();
@@ -189,6 +189,7 @@ core::Result<sequence::SequenceDescription> sequence_from_root(const YAML::Node&
     AOTRACK_CHECK(path_of("flare_ghosts", d.truth.flare_ghosts));
     AOTRACK_CHECK(path_of("visibility", d.truth.visibility));
     AOTRACK_CHECK(path_of("sky_mask", d.truth.sky_mask));
+    AOTRACK_CHECK(path_of("boxes", d.truth.boxes));
     AOTRACK_CHECK(tr.finish());
   }
   AOTRACK_CHECK(m.finish());
@@ -332,6 +333,7 @@ std::string sequence_yaml_string(const sequence::SequenceDescription& d) {
     put("flare_ghosts", d.truth.flare_ghosts);
     put("visibility", d.truth.visibility);
     put("sky_mask", d.truth.sky_mask);
+    put("boxes", d.truth.boxes);
     out << YAML::EndMap;
   }
   out << YAML::EndMap;

@@ -87,5 +87,20 @@ TEST(HorizonEstimate, AFrameWithoutGroundIsAllSky) {
   EXPECT_EQ(cv::countNonZero(mask), static_cast<int>(img.total()));
 }
 
+// A sky darkening smoothly downward by 30 DN over the frame (looking up near the sun) has the
+// same above-minus-below difference at every row, and no step anywhere: no horizon.
+TEST(HorizonEstimate, ASmoothSkyGradientIsNoHorizon) {
+  cv::Mat img(240, 320, CV_8UC1);
+  cv::RNG rng(7);
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      img.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(170 - y / 8.0 + rng.gaussian(2.0));
+    }
+  }
+  cv::Mat mask;
+  const HorizonEstimate e = estimate_sky_mask(img, mask, 8);
+  EXPECT_EQ(e.sky_fraction, 1.0) << e.method;
+}
+
 }  // namespace
 }  // namespace aotrack::detectors
