@@ -193,7 +193,12 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
                           {"rejected_clutter", rm->rejected_clutter},
                           {"rejected_size", rm->rejected_size},
                           {"rejected_isolation", rm->rejected_isolation},
-                          {"removed_by_flare_mask", rm->removed_by_flare_mask}};
+                          {"rejected_tethered", rm->rejected_tethered},
+                          {"rejected_diffuse", rm->rejected_diffuse},
+                          {"removed_by_flare_mask", rm->removed_by_flare_mask},
+                          {"pyramid_levels_run", rm->levels_run},
+                          {"pyramid_detections", rm->coarse_detections},
+                          {"pyramid_replaced", rm->coarse_replaced}};
   if (!previous.empty()) {
     const detectors::DifferencingDetector diff{algorithms.detectors.differencing};
     detectors::DifferencingState ds;

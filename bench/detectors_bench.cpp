@@ -1,6 +1,7 @@
 // Both detectors on one 8 MP frame (3296 x 2472, the paper's cameras): the morphological sky
-// detector, the differencing detector (with and without the image refinement of the IMU
-// registration), both together, and the strip-parallel top-hat against cv::morphologyEx.
+// detector (with and without its coarse pyramid levels), the differencing detector (with and
+// without the image refinement of the IMU registration), both together, the image-only sky
+// region, and the strip-parallel top-hat against cv::morphologyEx.
 // The scene: sky with cumulus over the upper 55 %, textured terrain below, six intruders, a
 // small camera rotation between the frames and an IMU error on top (tests/detectors/).
 //
@@ -14,6 +15,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "detectors/differencing_detector.h"
+#include "detectors/horizon_estimate.h"
 #include "detectors/morphological_detector.h"
 #include "detectors/strip_morphology.h"
 #include "tests/detectors/rotating_scene.h"
@@ -75,7 +77,9 @@ const Frames& frames() {
 void BM_Morphological(benchmark::State& state) {
   const Frames& f = frames();
   const bool sky_only = state.range(1) != 0;
-  const detectors::MorphologicalDetector det{detectors::MorphologicalParams{}};
+  detectors::MorphologicalParams params;
+  params.pyramid_levels = static_cast<int>(state.range(2));
+  const detectors::MorphologicalDetector det{params};
   detectors::MorphologicalState st;
   std::vector<core::Detection> out;
   oneapi::tbb::task_arena arena(static_cast<int>(state.range(0)));
@@ -90,8 +94,8 @@ void BM_Morphological(benchmark::State& state) {
   state.counters["detections"] = static_cast<double>(out.size());
 }
 BENCHMARK(BM_Morphological)
-    ->ArgsProduct({{1, 2}, {0, 1}})
-    ->ArgNames({"threads", "sky_mask"})
+    ->ArgsProduct({{1, 2}, {0, 1}, {0, 4}})
+    ->ArgNames({"threads", "sky_mask", "pyramid"})
     ->MeasureProcessCPUTime()
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
@@ -118,6 +122,17 @@ void BM_Differencing(benchmark::State& state) {
   for (auto _ : state) frame();
   state.counters["detections"] = static_cast<double>(out.size());
 }
+// The image-only sky region (frames without a pose: detectors/horizon_estimate.h).
+void BM_HorizonEstimate(benchmark::State& state) {
+  const Frames& f = frames();
+  cv::Mat mask;
+  for (auto _ : state) {
+    auto e = detectors::estimate_sky_mask(f.current, mask);
+    benchmark::DoNotOptimize(e);
+  }
+}
+BENCHMARK(BM_HorizonEstimate)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+
 BENCHMARK(BM_Differencing)
     ->ArgsProduct({{1, 2}, {0, 1}})
     ->ArgNames({"threads", "refine"})

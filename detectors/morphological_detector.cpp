@@ -149,6 +149,13 @@ core::Result<MorphologicalReport> MorphologicalDetector::detect(
     detect_level(lv.image, lv.sky, lv.flare, camera, scale, min_box, *lv.state, out,
                  level_report);
     ++report.levels_run;
+    // The coarse levels' rejections count with the full resolution's.
+    report.removed_by_flare_mask += level_report.removed_by_flare_mask;
+    report.rejected_clutter += level_report.rejected_clutter;
+    report.rejected_size += level_report.rejected_size;
+    report.rejected_isolation += level_report.rejected_isolation;
+    report.rejected_tethered += level_report.rejected_tethered;
+    report.rejected_diffuse += level_report.rejected_diffuse;
     // A coarse detection is an object larger than the finer levels could take whole: the finer
     // detections whose centroid lies in its box are its pieces (a wing, a rotor) and give way.
     const auto inside = [](const core::Detection& d, const core::PixelBox& b) {

@@ -11,6 +11,7 @@
 #include "sequence/frame_reader.h"
 #include "sequence/sequence_csv.h"
 #include "sequence/sequence_yaml.h"
+#include "sequence/truth_boxes.h"
 
 namespace aotrack::sequence {
 
@@ -240,6 +241,14 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
         if (e.is_regular_file()) ++n;
       }
       c.truth_rows["sky_mask"] = n;
+    }
+  }
+  if (!d.truth.boxes.empty()) {
+    auto boxes = read_box_labels(resolve(d.truth.boxes));
+    if (!boxes) {
+      add_error_text(c, boxes.error().message);
+    } else {
+      c.truth_rows["boxes"] = static_cast<std::int64_t>(boxes->size());
     }
   }
   if (!d.dtm.empty() && !fs::exists(resolve(d.dtm), ec)) {

@@ -87,6 +87,7 @@ struct Tracker::FrameWork {
   std::vector<char> gated_by_any;           // some track's gate holds the measurement
   AssociationResult assignment;
   Eigen::Vector3d ownship_ecef{0, 0, 0};
+  std::vector<Track> restarted;  // ended by a change of the attitude's frame of reference
 };
 
 core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
@@ -115,6 +116,10 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     }
   }
 
+  for (const Track& t : w.restarted) {
+    out.tracks.push_back(report(t, frame, std::nullopt, w.source));
+    ++out.stats.deleted_tracks;
+  }
   for (const Track& t : tracks_) {
     out.tracks.push_back(report(
         t, frame, w.has_attitude() ? std::optional<Eigen::Matrix3d>(w.R_BN) : std::nullopt,
@@ -175,9 +180,13 @@ void Tracker::fuse(FrameWork& w) {
   if (w.has_attitude()) {
     const bool image_only = w.source == AttitudeSource::kImage;
     if (last_image_only_ && *last_image_only_ != image_only) {
-      // The bearings of the tracks are in the other frame of reference.
-      for (Track& t : tracks_) t.status = TrackStatus::kDeleted;
-      std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
+      // The bearings of the tracks are in the other frame of reference: they end here (and are
+      // reported deleted in this frame).
+      for (Track& t : tracks_) {
+        t.status = TrackStatus::kDeleted;
+        w.restarted.push_back(std::move(t));
+      }
+      tracks_.clear();
     }
     last_image_only_ = image_only;
   }

@@ -63,6 +63,7 @@ TEST(VideoImportCli, ImportRunAndScoreAgainstTheLabels) {
   EXPECT_TRUE(fs::exists(seq / "truth/boxes.csv"));
   const auto info = run_command(kBin + " info " + seq.string());
   EXPECT_EQ(info.exit_code, 0) << info.out << info.err;
+  EXPECT_NE(info.out.find("truth: boxes (60)"), std::string::npos) << info.out;
 
   const fs::path tracks = d / "tracks.jsonl";
   const auto run = run_command(kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +

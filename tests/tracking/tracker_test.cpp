@@ -269,10 +269,14 @@ TEST(Tracker, ASwitchBetweenImageAndSourceAttitudeRestartsTheTracks) {
   }
   auto r = tracker.process(s.frame(6, true));
   ASSERT_TRUE(r.ok());
-  ASSERT_EQ(r->tracks.size(), 1u);
-  EXPECT_NE(r->tracks[0].id, image_id);
-  EXPECT_EQ(r->tracks[0].attitude_source, AttitudeSource::kImu);
-  EXPECT_EQ(r->tracks[0].status, TrackStatus::kTentative);
+  // The old track is reported once as deleted; a new one starts.
+  ASSERT_EQ(r->tracks.size(), 2u);
+  EXPECT_EQ(r->tracks[0].id, image_id);
+  EXPECT_EQ(r->tracks[0].status, TrackStatus::kDeleted);
+  EXPECT_EQ(r->stats.deleted_tracks, 1);
+  EXPECT_NE(r->tracks[1].id, image_id);
+  EXPECT_EQ(r->tracks[1].attitude_source, AttitudeSource::kImu);
+  EXPECT_EQ(r->tracks[1].status, TrackStatus::kTentative);
 }
 
 // The attitude source jitters by 0.1 deg while the camera and the target stand still; the images'
