@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <opencv2/imgproc.hpp>
 #include <vector>
 
@@ -10,9 +11,16 @@ namespace aotrack::detectors {
 HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margin_px,
                                   double min_step_dn) {
   HorizonEstimate out;
-  const int f = std::max(1, image.cols / 300);
-  cv::Mat small;
-  cv::resize(image, small, cv::Size(image.cols / f, image.rows / f), 0, 0, cv::INTER_AREA);
+  // Halvings down to 300-600 px width (OpenCV's area resize is several times faster for a
+  // factor of 2 than for a large one): f is a power of two.
+  int f = 1;
+  cv::Mat small = image;
+  while (small.cols / 2 >= 300 && small.rows / 2 >= 2) {
+    cv::Mat half;
+    cv::resize(small, half, cv::Size(small.cols / 2, small.rows / 2), 0, 0, cv::INTER_AREA);
+    small = half;
+    f *= 2;
+  }
   cv::Mat s32;
   small.convertTo(s32, CV_32F);
   cv::GaussianBlur(s32, s32, cv::Size(3, 3), 0);
@@ -63,8 +71,8 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
     out.sky_fraction = 1.0;
     return out;
   }
-  // The line most columns agree on: of the lines through pairs of split rows (every third
-  // column), the one with the most rows within `tol` small pixels, refitted to those rows by
+  // The line most columns agree on: of the lines through pairs of split rows (of about 60
+  // columns spread over the frame), the one with the most rows within `tol` small pixels, refitted to those rows by
   // least squares. Columns whose split went elsewhere (sea glint below the horizon, the sun's
   // halo, a cloud bank) are outliers of it, not a bend of it.
   const double tol = std::max(2.0, 0.01 * h);
@@ -80,8 +88,9 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
   double a = 0.0;
   double b = 0.0;
   int best_in = -1;
-  for (std::size_t i = 0; i < xs.size(); i += 3) {
-    for (std::size_t j = i + 3; j < xs.size(); j += 3) {
+  const std::size_t step = std::max<std::size_t>(1, xs.size() / 60);  // <= ~60 sampled columns
+  for (std::size_t i = 0; i < xs.size(); i += step) {
+    for (std::size_t j = i + step; j < xs.size(); j += step) {
       const double la = (ys[j] - ys[i]) / (xs[j] - xs[i]);
       const double lb = ys[i] - la * xs[i];
       const int n = inliers_of(la, lb, nullptr);
@@ -139,20 +148,26 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
   }
   out.slope = a;
   out.row_at_centre = (a * (w / 2.0) + b + 0.5) * f - 0.5;
-  // The first non-sky row of each full-resolution column, then the mask row by row.
-  std::vector<int> first_ground(static_cast<std::size_t>(image.cols));
-  for (int x = 0; x < image.cols; ++x) {
-    const int sx = std::min(w - 1, x / f);
-    const double hr = (row[static_cast<std::size_t>(sx)] + 0.5) * f - 0.5 - margin_px;
-    first_ground[static_cast<std::size_t>(x)] =
-        static_cast<int>(std::clamp(std::ceil(hr), 0.0, static_cast<double>(image.rows)));
-  }
+  // The first non-sky row of each small column (the f full-resolution columns it covers share
+  // it; the last one also covers the columns past w f), then the mask row by row, a run of f
+  // bytes at a time.
+  std::vector<int> first_ground(static_cast<std::size_t>(w));
   long sky = 0;
-  for (int x = 0; x < image.cols; ++x) sky += first_ground[static_cast<std::size_t>(x)];
+  for (int sx = 0; sx < w; ++sx) {
+    const double hr = (row[static_cast<std::size_t>(sx)] + 0.5) * f - 0.5 - margin_px;
+    const int g = static_cast<int>(std::clamp(std::ceil(hr), 0.0, static_cast<double>(image.rows)));
+    first_ground[static_cast<std::size_t>(sx)] = g;
+    const int x0 = sx * f;
+    const int x1 = sx == w - 1 ? image.cols : x0 + f;
+    sky += static_cast<long>(g) * (x1 - x0);
+  }
   for (int y = 0; y < image.rows; ++y) {
     std::uint8_t* m = mask.ptr<std::uint8_t>(y);
-    for (int x = 0; x < image.cols; ++x) {
-      m[x] = y < first_ground[static_cast<std::size_t>(x)] ? 255 : 0;
+    for (int sx = 0; sx < w; ++sx) {
+      const int x0 = sx * f;
+      const int x1 = sx == w - 1 ? image.cols : x0 + f;
+      std::memset(m + x0, y < first_ground[static_cast<std::size_t>(sx)] ? 255 : 0,
+                  static_cast<std::size_t>(x1 - x0));
     }
   }
   out.sky_fraction = static_cast<double>(sky) / static_cast<double>(image.total());
