@@ -24,24 +24,25 @@ nlohmann::json to_json(const eval::BoxEvaluation& ev, const eval::BoxEvalOptions
   j["options"] = {{"grow_px", o.grow_px}, {"skip_s", o.skip_s}};
   j["objects"] = nlohmann::json::array();
   for (const auto& s : ev.objects) {
-    j["objects"].push_back({{"object_id", s.object_id},
-                            {"class", s.object_class},
-                            {"labelled_frames", s.labelled_frames},
-                            {"tracked_frames", s.tracked_frames},
-                            {"tracked_fraction", s.tracked_fraction},
-                            {"first_tracked_frame", s.first_tracked_frame
-                                                        ? nlohmann::json(*s.first_tracked_frame)
-                                                        : nlohmann::json(nullptr)}});
+    j["objects"].push_back(
+        {{"object_id", s.object_id},
+         {"class", s.object_class},
+         {"labelled_frames", s.labelled_frames},
+         {"tracked_frames", s.tracked_frames},
+         {"tracked_fraction", s.tracked_fraction},
+         {"first_tracked_frame", s.first_tracked_frame ? nlohmann::json(*s.first_tracked_frame)
+                                                       : nlohmann::json(nullptr)}});
   }
   j["valid_tracks"] = ev.valid_tracks;
   j["false_tracks"] = ev.false_tracks;
   j["false_track_ids"] = ev.false_track_ids;
   j["by_size"] = nlohmann::json::array();
   for (const auto& b : ev.by_size) {
-    j["by_size"].push_back({{"min_px", b.min_px},
-                            {"max_px", b.max_px < 1e8 ? nlohmann::json(b.max_px) : nlohmann::json(nullptr)},
-                            {"labelled", b.labelled},
-                            {"tracked", b.tracked}});
+    j["by_size"].push_back(
+        {{"min_px", b.min_px},
+         {"max_px", b.max_px < 1e8 ? nlohmann::json(b.max_px) : nlohmann::json(nullptr)},
+         {"labelled", b.labelled},
+         {"tracked", b.tracked}});
   }
   return j;
 }
@@ -58,8 +59,9 @@ int run_boxes(const BoxesArgs& a) {
     return kExitFailure;
   }
   if (seq->description.cameras.size() != 1) {
-    std::cerr << "aotrack eval boxes: " << a.sequence << ": boxes need a one-camera sequence, it has "
-              << seq->description.cameras.size() << '\n';
+    std::cerr << "aotrack eval boxes: " << a.sequence
+              << ": boxes need a one-camera sequence, it has " << seq->description.cameras.size()
+              << '\n';
     return kExitFailure;
   }
   auto boxes = sequence::read_box_labels(seq->resolve(seq->description.truth.boxes));

@@ -47,8 +47,7 @@ core::Result<VideoImportReport> import_video(const VideoImportOptions& o) {
     if (!(o.hfov_deg > 1.0 && o.hfov_deg < 179.0)) {
       return core::Error{"hfov_deg must be in (1, 179), is " + std::to_string(o.hfov_deg)};
     }
-    cam.intrinsics =
-        core::Intrinsics::from_hfov(rep.width, rep.height, core::deg2rad(o.hfov_deg));
+    cam.intrinsics = core::Intrinsics::from_hfov(rep.width, rep.height, core::deg2rad(o.hfov_deg));
   }
   cam.id = "cam";
   cam.description = "imported from " + o.video.filename().string();
@@ -62,7 +61,8 @@ core::Result<VideoImportReport> import_video(const VideoImportOptions& o) {
   if (ec) return core::Error{o.out.string() + ": cannot create: " + ec.message()};
   const fs::path video_rel = fs::path("cameras") / ("cam" + o.video.extension().string());
   fs::copy_file(o.video, o.out / video_rel, fs::copy_options::overwrite_existing, ec);
-  if (ec) return core::Error{(o.out / video_rel).string() + ": cannot copy the video: " + ec.message()};
+  if (ec)
+    return core::Error{(o.out / video_rel).string() + ": cannot copy the video: " + ec.message()};
   core::FramesSpec frames;
   frames.kind = core::FramesKind::kVideo;
   frames.path = video_rel;

@@ -17,11 +17,11 @@ namespace aotrack::capture {
 struct VideoImportOptions {
   std::filesystem::path video;
   std::filesystem::path out;
-  std::string name;                          // default: the video's stem
-  std::optional<core::CameraSpec> camera;    // intrinsics and mount; else from hfov_deg
-  double hfov_deg = 30.0;                    // without a camera: an ideal pinhole of this HFOV
-  std::optional<double> fps;                 // default: the video's own frame rate
-  core::UtcNs start_utc = 0;                 // mid-exposure time of the first frame
+  std::string name;                        // default: the video's stem
+  std::optional<core::CameraSpec> camera;  // intrinsics and mount; else from hfov_deg
+  double hfov_deg = 30.0;                  // without a camera: an ideal pinhole of this HFOV
+  std::optional<double> fps;               // default: the video's own frame rate
+  core::UtcNs start_utc = 0;               // mid-exposure time of the first frame
   std::optional<std::filesystem::path> labels;
   bool overwrite = false;
 };

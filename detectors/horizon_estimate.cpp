@@ -35,16 +35,21 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
   std::vector<double> ys;
   std::vector<double> col_row(static_cast<std::size_t>(w), -1.0);
   std::vector<double> cum(static_cast<std::size_t>(h + 1));
+  // Mean of F over rows [a, b) of the current column, from its prefix sums.
+  const auto mean_rows = [&cum](int a, int b) {
+    return (cum[static_cast<std::size_t>(b)] - cum[static_cast<std::size_t>(a)]) / (b - a);
+  };
   for (int x = 0; x < w; ++x) {
     cum[0] = 0;
-    for (int y = 0; y < h; ++y) cum[static_cast<std::size_t>(y + 1)] = cum[static_cast<std::size_t>(y)] + F.at<float>(y, x);
+    for (int y = 0; y < h; ++y) {
+      cum[static_cast<std::size_t>(y + 1)] = cum[static_cast<std::size_t>(y)] + F.at<float>(y, x);
+    }
     double best = -1e9;
     int best_k = -1;
-    for (int k = h / 20; k < h - h / 20; ++k) {
-      const double above = cum[static_cast<std::size_t>(k)] / k;
-      const double below = (cum[static_cast<std::size_t>(h)] - cum[static_cast<std::size_t>(k)]) / (h - k);
-      if (above - below > best) {
-        best = above - below;
+    for (int k = std::max(1, h / 20); k < h - h / 20; ++k) {
+      const double step = mean_rows(0, k) - mean_rows(k, h);
+      if (step > best) {
+        best = step;
         best_k = k;
       }
     }
@@ -53,10 +58,8 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
     // difference at every split, and no local one).
     const int band = std::max(2, h / 10);
     const int lo = std::max(0, best_k - band), hi = std::min(h, best_k + band);
-    const double local = best_k > lo && hi > best_k
-                             ? (cum[static_cast<std::size_t>(best_k)] - cum[static_cast<std::size_t>(lo)]) / (best_k - lo) -
-                                   (cum[static_cast<std::size_t>(hi)] - cum[static_cast<std::size_t>(best_k)]) / (hi - best_k)
-                             : 0.0;
+    const double local =
+        best_k > lo && hi > best_k ? mean_rows(lo, best_k) - mean_rows(best_k, hi) : 0.0;
     if (best >= min_step_dn && local >= min_step_dn) {
       xs.push_back(x);
       ys.push_back(best_k);
@@ -72,9 +75,9 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
     return out;
   }
   // The line most columns agree on: of the lines through pairs of split rows (of about 60
-  // columns spread over the frame), the one with the most rows within `tol` small pixels, refitted to those rows by
-  // least squares. Columns whose split went elsewhere (sea glint below the horizon, the sun's
-  // halo, a cloud bank) are outliers of it, not a bend of it.
+  // columns spread over the frame), the one with the most rows within `tol` small pixels, refitted
+  // to those rows by least squares. Columns whose split went elsewhere (sea glint below the
+  // horizon, the sun's halo, a cloud bank) are outliers of it, not a bend of it.
   const double tol = std::max(2.0, 0.01 * h);
   const auto inliers_of = [&](double la, double lb, std::vector<char>* use) {
     int n = 0;
@@ -135,12 +138,14 @@ HorizonEstimate estimate_sky_mask(const cv::Mat& image, cv::Mat& mask, int margi
       // A line that a good part of the columns agree with is a floor for the sky: a column
       // split below it went to sea glint or bright ground.
       if (out.line_fraction >= 0.3) {
-        raw[static_cast<std::size_t>(x)] = std::min(raw[static_cast<std::size_t>(x)], a * x + b + tol);
+        raw[static_cast<std::size_t>(x)] =
+            std::min(raw[static_cast<std::size_t>(x)], a * x + b + tol);
       }
     }
     for (int x = 0; x < w; ++x) {
       std::vector<double> win;
-      for (int k = std::max(0, x - 4); k <= std::min(w - 1, x + 4); ++k) win.push_back(raw[static_cast<std::size_t>(k)]);
+      for (int k = std::max(0, x - 4); k <= std::min(w - 1, x + 4); ++k)
+        win.push_back(raw[static_cast<std::size_t>(k)]);
       std::nth_element(win.begin(), win.begin() + static_cast<long>(win.size() / 2), win.end());
       row[static_cast<std::size_t>(x)] = win[win.size() / 2];
     }

@@ -20,8 +20,7 @@ core::Result<std::vector<TruthBox>> read_box_labels(const std::filesystem::path&
   if (truth) required.push_back("object_id");
   for (const auto& c : required) {
     if (!header.find(c)) {
-      return core::Error{file.string() + ":" + std::to_string(header.line()) +
-                         ": no column '" + c +
+      return core::Error{file.string() + ":" + std::to_string(header.line()) + ": no column '" + c +
                          "' (expected frame_index,object_id,class,x,y,width,height or "
                          "frame,label,x,y,width,height)"};
     }
@@ -30,8 +29,8 @@ core::Result<std::vector<TruthBox>> read_box_labels(const std::filesystem::path&
   while (auto row = reader->next()) {
     const std::string where = file.string() + ":" + std::to_string(row->line);
     if (row->fields.size() != header.size()) {
-      return core::Error{where + ": " + std::to_string(row->fields.size()) + " fields, the header has " +
-                         std::to_string(header.size())};
+      return core::Error{where + ": " + std::to_string(row->fields.size()) +
+                         " fields, the header has " + std::to_string(header.size())};
     }
     auto field = [&](const char* c) -> const std::string& { return row->fields[*header.find(c)]; };
     TruthBox b;

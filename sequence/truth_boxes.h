@@ -19,7 +19,7 @@ namespace aotrack::sequence {
 struct TruthBox {
   std::int64_t frame_index = 0;
   int object_id = 1;
-  std::string object_class;  // e.g. AIRPLANE, HELICOPTER, DRONE, BIRD
+  std::string object_class;                            // e.g. AIRPLANE, HELICOPTER, DRONE, BIRD
   double x = 0.0, y = 0.0, width = 0.0, height = 0.0;  // [px]
 };
 

@@ -24,7 +24,7 @@ namespace aotrack::tracking {
 struct ImageAttitudeEstimate {
   Eigen::Matrix3d R_BS = Eigen::Matrix3d::Identity();  // stabilised frame -> body
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();       // of this frame's increment [rad^2]
-  bool measured = false;   // some camera measured the rotation from the previous frame
+  bool measured = false;  // some camera measured the rotation from the previous frame
   int cameras_used = 0;
 };
 

@@ -54,9 +54,9 @@ TEST(VideoImportCli, ImportRunAndScoreAgainstTheLabels) {
   const fs::path d = fresh("cli_video_import");
   if (!write_clip(d / "clip.avi", d / "clip.labels.csv")) GTEST_SKIP() << "no MJPG writer";
   const fs::path seq = d / "seq";
-  const auto r = run_command(kBin + " import video " + (d / "clip.avi").string() + " --out " +
-                             seq.string() + " --hfov-deg 30 --labels " +
-                             (d / "clip.labels.csv").string());
+  const auto r =
+      run_command(kBin + " import video " + (d / "clip.avi").string() + " --out " + seq.string() +
+                  " --hfov-deg 30 --labels " + (d / "clip.labels.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("60 frames, 320x240 at 30 fps, 60 labelled boxes"), std::string::npos)
       << r.out;
@@ -66,12 +66,12 @@ TEST(VideoImportCli, ImportRunAndScoreAgainstTheLabels) {
   EXPECT_NE(info.out.find("truth: boxes (60)"), std::string::npos) << info.out;
 
   const fs::path tracks = d / "tracks.jsonl";
-  const auto run = run_command(kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +
-                               " --source replay:" + seq.string() + " --speed max --tracks " +
-                               tracks.string());
+  const auto run =
+      run_command(kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +
+                  " --source replay:" + seq.string() + " --speed max --tracks " + tracks.string());
   ASSERT_EQ(run.exit_code, 0) << run.err;
-  const auto ev = run_command(kBin + " eval boxes --sequence " + seq.string() + " --tracks " +
-                              tracks.string());
+  const auto ev =
+      run_command(kBin + " eval boxes --sequence " + seq.string() + " --tracks " + tracks.string());
   ASSERT_EQ(ev.exit_code, 0) << ev.err;
   const auto j = nlohmann::json::parse(ev.out);
   ASSERT_EQ(j.at("objects").size(), 1u);

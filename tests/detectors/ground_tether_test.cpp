@@ -12,7 +12,8 @@ namespace {
 core::Detection detection_at(double x, double y, int size) {
   core::Detection d;
   d.centroid_px = {x, y};
-  d.box = core::PixelBox{static_cast<int>(x) - size / 2, static_cast<int>(y) - size / 2, size, size};
+  d.box =
+      core::PixelBox{static_cast<int>(x) - size / 2, static_cast<int>(y) - size / 2, size, size};
   return d;
 }
 
@@ -27,10 +28,10 @@ struct Scene {
 
 TEST(GroundTether, AMastTopIsTetheredAFreeTargetIsNot) {
   Scene s;
-  cv::circle(s.image, {100, 150}, 4, cv::Scalar(60), -1);                   // lamp on a mast
-  cv::line(s.image, {100, 150}, {100, 300}, cv::Scalar(120), 2);           // the mast
-  cv::circle(s.image, {250, 150}, 4, cv::Scalar(60), -1);                   // an aircraft
-  cv::circle(s.image, {400, 120}, 4, cv::Scalar(60), -1);                   // above a short pole
+  cv::circle(s.image, {100, 150}, 4, cv::Scalar(60), -1);         // lamp on a mast
+  cv::line(s.image, {100, 150}, {100, 300}, cv::Scalar(120), 2);  // the mast
+  cv::circle(s.image, {250, 150}, 4, cv::Scalar(60), -1);         // an aircraft
+  cv::circle(s.image, {400, 120}, 4, cv::Scalar(60), -1);         // above a short pole
   cv::line(s.image, {400, 200}, {400, 300}, cv::Scalar(120), 2);
   const TetherParams p;
   EXPECT_TRUE(tethered_to_ground(s.image, s.sky, detection_at(100, 150, 9), p));

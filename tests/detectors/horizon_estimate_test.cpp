@@ -78,7 +78,8 @@ TEST(HorizonEstimate, AFrameWithoutGroundIsAllSky) {
   cv::RNG rng(6);
   for (int y = 0; y < img.rows; ++y) {
     for (int x = 0; x < img.cols; ++x) {
-      img.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(160 - 0.03 * y + rng.gaussian(1.5));
+      img.at<std::uint8_t>(y, x) =
+          cv::saturate_cast<std::uint8_t>(160 - 0.03 * y + rng.gaussian(1.5));
     }
   }
   cv::Mat mask;
@@ -94,7 +95,8 @@ TEST(HorizonEstimate, ASmoothSkyGradientIsNoHorizon) {
   cv::RNG rng(7);
   for (int y = 0; y < img.rows; ++y) {
     for (int x = 0; x < img.cols; ++x) {
-      img.at<std::uint8_t>(y, x) = cv::saturate_cast<std::uint8_t>(170 - y / 8.0 + rng.gaussian(2.0));
+      img.at<std::uint8_t>(y, x) =
+          cv::saturate_cast<std::uint8_t>(170 - y / 8.0 + rng.gaussian(2.0));
     }
   }
   cv::Mat mask;

@@ -57,8 +57,7 @@ TEST(ImageAttitude, AFrameNobodyMeasuredHoldsStillWithTheUnmeasuredSigma) {
   cfg.unmeasured_sigma_mrad = 3.0;
   ImageAttitude a(cfg);
   a.update(10, {});
-  const Eigen::Matrix3d R_cp =
-      Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3d R_cp = Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const auto e1 = a.update(11, {camera_with(cam, 10, R_cp, 1e-4)});
   ASSERT_TRUE(e1.measured);
   // A rotation measured from another frame than the last one is not this frame's increment.
