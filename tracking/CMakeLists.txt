@@ -6,6 +6,7 @@ add_library(aotrack_tracking
   association.cpp
   tracking_config.cpp
   measurement_noise.cpp
+  body_rotation.cpp
   attitude_aiding.cpp
   image_attitude.cpp
   fusion.cpp

@@ -5,14 +5,10 @@
 #include <cmath>
 
 #include "tracking/bearing.h"
+#include "tracking/body_rotation.h"
 
 namespace aotrack::tracking {
 namespace {
-
-Eigen::Vector3d log_so3(const Eigen::Matrix3d& R) {
-  const Eigen::AngleAxisd aa(R);
-  return aa.angle() * aa.axis();
-}
 
 template <typename Matrix>
 Matrix symmetric(const Matrix& m) {
@@ -56,46 +52,16 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
                                      const std::vector<CameraDetections>& cameras) {
   if (!config_.enabled || !have_) return restart(frame_index, R_BN_source, false);
 
-  // The cameras' rotations from the last updated frame, in body axes: D = R_BC R_cam R_CB.
-  struct BodyRotation {
-    Eigen::Matrix3d D;
-    Eigen::Matrix3d info;
-    Eigen::Vector3d about_first;  // log(D D0'), D0 the first camera's rotation
-  };
-  std::vector<BodyRotation> rotations;
-  for (const CameraDetections& c : cameras) {
-    if (!c.image_rotation || c.image_rotation->previous_frame_index != last_index_) continue;
-    const ImageRotation& ir = *c.image_rotation;
-    const Eigen::Matrix3d R_CB = c.camera.R_CB();
-    const double floor_rad = 1e-3 * config_.registration_floor_mrad;
-    const Eigen::Matrix3d Q = symmetric<Eigen::Matrix3d>(R_CB.transpose() * ir.cov * R_CB) +
-                              floor_rad * floor_rad * Eigen::Matrix3d::Identity();
-    const Eigen::LDLT<Eigen::Matrix3d> ldlt(Q);
-    // A rotation without a usable covariance (not finite, or singular with a zero floor) is
-    // not used.
-    if (ldlt.info() != Eigen::Success || !ldlt.isPositive() || !(Q.diagonal().minCoeff() > 0) ||
-        !Q.allFinite() || !ir.R_current_previous.allFinite()) {
-      continue;
-    }
-    rotations.push_back(BodyRotation{R_CB.transpose() * ir.R_current_previous * R_CB,
-                                     ldlt.solve(Eigen::Matrix3d::Identity()),
-                                     Eigen::Vector3d::Zero()});
-  }
-  if (rotations.empty()) return restart(frame_index, R_BN_source, false);
-
-  // Their information-weighted mean about the first one, and each one's gate against it.
-  const Eigen::Matrix3d D0 = rotations.front().D;
-  Eigen::Matrix3d info = Eigen::Matrix3d::Zero();
-  Eigen::Vector3d weighted = Eigen::Vector3d::Zero();
-  for (BodyRotation& r : rotations) {
-    r.about_first = log_so3(r.D * D0.transpose());
-    info += r.info;
-    weighted += r.info * r.about_first;
-  }
-  const Eigen::Matrix3d Q = symmetric<Eigen::Matrix3d>(info.inverse());
-  const Eigen::Vector3d mean = Q * weighted;
-  if (rotations.size() > 1) {
-    for (const BodyRotation& r : rotations) {
+  // The cameras' rotations from the last updated frame, in body axes, their information-
+  // weighted mean, and each one's gate against it.
+  const BodyRotationMean measured =
+      mean_body_rotation(cameras, last_index_, config_.registration_floor_mrad);
+  if (measured.rotations.empty()) return restart(frame_index, R_BN_source, false);
+  const Eigen::Matrix3d& Q = measured.cov;
+  const Eigen::Vector3d& mean = measured.mean;
+  const Eigen::Matrix3d& D0 = measured.D0;
+  if (measured.rotations.size() > 1) {
+    for (const BodyRotation& r : measured.rotations) {
       const Eigen::Vector3d d = r.about_first - mean;
       if (d.dot(r.info * d) > config_.gate_chi2) return restart(frame_index, R_BN_source, true);
     }
@@ -114,7 +80,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
   Qx.bottomRightCorner<3, 3>() = walk * walk * Eigen::Matrix3d::Identity();
   const Eigen::Matrix3d R_pred = orthonormal(D * R_);
   const Matrix6d P_pred = symmetric<Matrix6d>(F * P_ * F.transpose() + Qx);
-  const Eigen::Vector3d y = log_so3(R_BN_source * R_pred.transpose());
+  const Eigen::Vector3d y = vector_from_rotation(R_BN_source * R_pred.transpose());
   const Eigen::Matrix3d S = P_pred.topLeftCorner<3, 3>() + source_cov_;
   const Eigen::LDLT<Eigen::Matrix3d> s_ldlt(S);
   if (s_ldlt.info() != Eigen::Success || !(y.dot(s_ldlt.solve(y)) <= config_.gate_chi2)) {
@@ -134,7 +100,7 @@ AidedAttitude AttitudeAiding::update(std::int64_t frame_index, const Eigen::Matr
   a.cov = P_.topLeftCorner<3, 3>();
   a.bias = bias_;
   a.aided = true;
-  a.cameras_used = static_cast<int>(rotations.size());
+  a.cameras_used = static_cast<int>(measured.rotations.size());
   return a;
 }
 

@@ -20,6 +20,11 @@ Eigen::Matrix3d frame_around(const Eigen::Vector3d& u_in) {
   return Q;
 }
 
+Eigen::Vector3d vector_from_rotation(const Eigen::Matrix3d& R) {
+  const Eigen::AngleAxisd aa(R);
+  return aa.angle() * aa.axis();
+}
+
 Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& rho) {
   const double angle = rho.norm();
   if (angle < 1e-300) return Eigen::Matrix3d::Identity();

@@ -19,6 +19,8 @@ Eigen::Matrix3d frame_around(const Eigen::Vector3d& u);
 // Rotation matrix of a rotation vector (axis * angle [rad]), Rodrigues' formula; exact for any
 // angle, identity for a zero vector.
 Eigen::Matrix3d rotation_from_vector(const Eigen::Vector3d& rho);
+// Its inverse: the rotation vector (axis * angle, angle in [0, pi]) of a rotation matrix.
+Eigen::Vector3d vector_from_rotation(const Eigen::Matrix3d& R);
 
 // Moves the frame so that its bearing goes along the tangent vector t = t1 e1 + t2 e2 by |t|
 // radians (a geodesic step) and its tangent axes are parallel-transported along that geodesic.

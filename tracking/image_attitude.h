@@ -4,7 +4,7 @@
 //
 // The stabilised frame "S" is the body's axes at the first frame (R_BS = I there). Per frame
 // k, with D_k the body's rotation since frame k-1 as the cameras measured it
-// (D = R_BC R_cam R_CB, their information-weighted mean), R_BS_k = D_k R_BS_{k-1}; a frame
+// (tracking/body_rotation.h), R_BS_k = D_k R_BS_{k-1}; a frame
 // that no camera measured from the previous one keeps R_BS (the camera is taken to have held
 // still). The covariance returned is the increment's, not the integrated drift's: what a
 // track's bearing filter sees between two frames. The drift of the stabilised frame over
