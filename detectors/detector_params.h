@@ -90,12 +90,12 @@ struct MorphologicalParams {
   // Needs the size test (max_size_factor > 0). 0: full resolution only; 0..6.
   int pyramid_levels = 4;
   // Bright objects on the coarse levels too. Off: large bright blobs in the sky are clouds far
-  // more often than sunlit aircraft (on the simulator's cumulus they were two thirds of the false
-  // tracks with it on); a large aircraft against the sky is darker than it nearly always.
+  // more often than sunlit aircraft (docs/detectors.md); a large aircraft against the sky is
+  // darker than it nearly always.
   bool pyramid_bright = false;
   // A coarse-level object must have a sharp outline: its largest step between neighbouring
   // pixels of the level at least this fraction of its contrast (a darker patch of overcast
-  // fades out over many pixels: 0.35-0.45 on the AOT frames, the helicopters 0.7-1.8).
+  // fades out over many pixels; the AOT frames' ratios in docs/detectors.md).
   // 0 turns it off; 0..1.
   double pyramid_min_edge_ratio = 0.6;
   // A coarse-level dark object must reach below this quantile of the searched sky's grey levels

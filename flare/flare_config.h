@@ -87,9 +87,8 @@ struct FlareConfig {
   // frame.
   bool image_needs_light_source = true;
   // The disk must be at least this large to count as the light source [px^2 at the reference
-  // width]: the sun blooms to hundreds of pixels across on the AOT frames (33 000-180 000 px^2
-  // at 2448 px, where this limit is 7 700), while saturated cumulus tops that pass the
-  // solidity test are 5 000-6 000.
+  // width]: the sun blooms to hundreds of pixels across, well above the saturated cumulus tops
+  // that pass the solidity test (the AOT frames' areas in docs/flare.md).
   double light_source_min_area_px = 14000.0;
   // Sun path: when the sun's predicted image lies in the frame and the window about its line
   // gives no converged line (an attitude error, mostly yaw, turns the line fast when the sun is

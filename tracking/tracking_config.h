@@ -76,7 +76,8 @@ struct ImageAttitudeConfig {
   // Without those motion tests a tentative track needs a strong signal to be confirmed: its
   // score (the detections' signal-to-noise ratio, smoothed) at least confirm_min_score, or its
   // last contrast at least confirm_min_contrast_dn. On the real clips the faint fixed specks of
-  // a clean, compressed sky (6-10 DN at the 6 DN threshold) are most of the false tracks.
+  // a clean, compressed sky, at the detector's threshold, are most of the false tracks
+  // (docs/tracking.md).
   // 0 and 0: no such test.
   double confirm_min_score = 15.0;
   double confirm_min_contrast_dn = 40.0;
