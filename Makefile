@@ -51,11 +51,11 @@ tsan: deps
 	cmake --build build-tsan -j $(JOBS) --target aotrack_tsan_tests
 	cd build-tsan && TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --output-on-failure -j $(JOBS) -L tsan
 
-# libFuzzer targets (fuzz/: CSV, YAML, ULog readers, live meta datagrams) in a clang tree, FUZZ_SECONDS each from the
+# libFuzzer targets (fuzz/: CSV, YAML, ULog readers, live meta datagrams, frame files) in a clang tree, FUZZ_SECONDS each from the
 # seeds in fuzz/corpus (read-only); found inputs go to build-fuzz/fuzz-corpus, crashes to
 # build-fuzz/fuzz-artifacts. Fails on the first crash, leak, sanitizer report or timeout.
 FUZZ_SECONDS ?= 25
-FUZZ_TARGETS ?= csv yaml ulog meta
+FUZZ_TARGETS ?= csv yaml ulog meta frame
 fuzz: deps
 	cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
 	  -DAOTRACK_FUZZ=ON -DAOTRACK_BUILD_TESTS=OFF -DAOTRACK_BUILD_BENCH=OFF

@@ -204,7 +204,7 @@ runtime::PipelineStages<pipeline::FrameSet> Daemon::stages() {
   st.sink = [this](const Frame& f) {
     const runtime::FrameTicket& t = f.ticket;
     if (t.fate == runtime::FrameFate::kFailed) {
-      rate_log_.warn("decode", "frame " + std::to_string(t.source_index) + " failed: " + t.failure);
+      rate_log_.warn("failed", "frame " + std::to_string(t.source_index) + " failed: " + t.failure);
     } else if (t.fate == runtime::FrameFate::kLate) {
       spdlog::debug("frame {} late at {}", t.source_index, runtime::stage_name(t.late_at));
       rate_log_.warn("late", "frame " + std::to_string(t.source_index) + " dropped: late at " +
@@ -219,7 +219,17 @@ runtime::PipelineStages<pipeline::FrameSet> Daemon::stages() {
 }
 
 void Daemon::on_tracks(const pipeline::FrameSet& set, const tracking::TrackerOutput& out) {
+  const std::uint64_t write_errors = outputs_.write_errors(), udp_errors = outputs_.udp_errors();
   outputs_.write(out);
+  if (outputs_.write_errors() > write_errors) {
+    rate_log_.error("tracks-file", "tracks output failed: " + outputs_.file_error() + "; " +
+                                       "track lines lost so far: " + std::to_string(outputs_.lines_lost()));
+  }
+  if (outputs_.udp_errors() > udp_errors) {
+    rate_log_.warn("tracks-udp", outputs_.udp_error() + "; " +
+                                     std::to_string(outputs_.udp_errors()) +
+                                     " track datagrams not sent");
+  }
   if (preview_) preview_->offer(set, out);
   std::int64_t active = 0, valid = 0;
   for (const auto& tr : out.tracks) {
@@ -285,6 +295,12 @@ ServiceStatus Daemon::service_status() const {
     s.faults.push_back(dtm_unreadable_ ? chain_->terrain_description()
                                        : "no DTM: ellipsoid horizon");
   }
+  if (outputs_.write_errors() > 0) {
+    s.faults.push_back("tracks output failed: " + outputs_.file_error() + " (" +
+                       std::to_string(outputs_.lines_lost()) + " lines lost)");
+  }
+  s.outputs = OutputCounters{outputs_.lines(), outputs_.lines_lost(), outputs_.write_errors(),
+                             outputs_.udp_sent(), outputs_.udp_errors()};
   if (!s.faults.empty() && s.state == "running") s.state = "degraded";
   return s;
 }
@@ -353,7 +369,8 @@ const FeedResult& Daemon::serve() {
                   rate_log_,
                   [this] { return signals_.stop_requested(); },
                   [this] { service_tick(); },
-                  opt_.max_frames};
+                  opt_.max_frames,
+                  &signals_.stop_signal()};
   if (live_) {
     const core::CameraSpec& model = seq_.description.cameras.front();
     LiveFeedOptions lopt;
@@ -369,7 +386,6 @@ const FeedResult& Daemon::serve() {
   }
   notifier_.stopping();
   pipeline_->drain();
-  outputs_.flush();
   if (meta_input_) meta_input_->stop();
   if (preview_) preview_->stop();
   if (server_) server_->stop();
@@ -383,6 +399,8 @@ nlohmann::json Daemon::summary() const {
   summary["stopped_early"] = fed_.stopped_early;
   if (!live_) summary["speed"] = cfg_.source->speed;
   summary["track_lines"] = outputs_.lines();
+  if (!outputs_.file_error().empty()) summary["tracks_file_error"] = outputs_.file_error();
+  if (!outputs_.udp_error().empty()) summary["tracks_udp_error"] = outputs_.udp_error();
   summary["terrain"] = chain_->terrain_description();
   if (preview_) {
     summary["preview"] = {{"dir", cfg_.outputs.preview_dir->string()},
@@ -396,8 +414,24 @@ nlohmann::json Daemon::summary() const {
                           {"failures", horizon_->failures()}};
   }
   if (live_) summary["clock_replaced"] = live_counters_.clock_replaced.load();
-  if (!fed_.failure.empty()) summary["failure"] = fed_.failure;
+  if (const auto p = problems(); !p.empty()) summary["problems"] = p;
   return summary;
+}
+
+std::vector<std::string> Daemon::problems() const {
+  std::vector<std::string> p;
+  if (!fed_.failure.empty()) p.push_back(fed_.failure);
+  if (outputs_.lines_lost() > 0) {
+    p.push_back(std::to_string(outputs_.lines_lost()) + " track lines lost: " +
+                outputs_.file_error());
+  }
+  // A replay whose frames mostly cannot be used has not replayed the recording.
+  const runtime::PipelineReport r = pipeline_->report();
+  if (!live_ && r.finished > 0 && 2 * r.failed > r.finished) {
+    p.push_back(std::to_string(r.failed) + " of " + std::to_string(r.finished) +
+                " frames failed (unreadable or rejected)");
+  }
+  return p;
 }
 
 }  // namespace aotrack::app

@@ -60,6 +60,11 @@ class Daemon {
   // then drains the pipeline and stops the services. Once.
   const FeedResult& serve();
   nlohmann::json summary() const;
+  // What makes the run a failure (non-zero exit): the source failed, track lines were lost, most
+  // frames of a replay failed. Empty when none.
+  std::vector<std::string> problems() const;
+  // Logs, per kind of warning, how many repeats the rate limit kept out of the log.
+  void log_suppressed() const { rate_log_.log_suppressed(); }
 
  private:
   Daemon(const DaemonOptions& options, SignalWatcher& signals);

@@ -92,6 +92,9 @@ int run_detect(const std::string& name, const DetectOptions& o, const CLI::App& 
   auto frame = sequence::read_frame_image(o.image, sequence::FrameDepth::k8);
   if (!frame) return usage_error(name, "--image: " + frame.error().message);
   const cv::Mat image = std::move(*frame);
+  if (const std::string e = core::check_image_size(image.cols, image.rows); !e.empty()) {
+    return usage_error(name, "--image: " + o.image + ": " + e);
+  }
   cv::Mat previous;
   if (!o.previous.empty()) {
     auto prev = sequence::read_frame_image(o.previous, sequence::FrameDepth::k8);

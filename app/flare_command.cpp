@@ -39,6 +39,9 @@ int run_flare(const std::string& name, const FlareOptions& o, const CLI::App& cm
   auto image = sequence::read_frame_image(o.image, sequence::FrameDepth::k8);
   if (!image) return usage_error(name, "--image: " + image.error().message);
   const cv::Mat& img = *image;
+  if (const std::string e = core::check_image_size(img.cols, img.rows); !e.empty()) {
+    return usage_error(name, "--image: " + o.image + ": " + e);
+  }
 
   core::CameraModel camera;
   if (!o.camera.empty()) {

@@ -1,6 +1,7 @@
 // aotrack: one executable, one subcommand per job (sun, demo, and later run, sim, eval, ...).
 #include <CLI/CLI.hpp>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <vector>
 
@@ -54,7 +55,15 @@ int main(int argc, char** argv) {
     return usage_error(where.empty() ? std::string("(usage)") : where, e.what());
   }
   for (auto& [sub, action] : commands) {
-    if (sub->parsed()) return action();
+    if (!sub->parsed()) continue;
+    // The last line of defence: an exception (OpenCV's, the standard library's) that a command
+    // let through ends it with a message and a failure code, never with an abort.
+    try {
+      return action();
+    } catch (const std::exception& e) {
+      std::cerr << "aotrack " << sub->get_name() << ": internal error: " << e.what() << '\n';
+      return kExitFailure;
+    }
   }
   return kExitUsage;
 }

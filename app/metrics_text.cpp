@@ -52,6 +52,11 @@ std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatu
   for (const runtime::StageReport& st : r.stages) {
     o << "aotrack_stage_deadline_misses_total{stage=\"" << st.name << "\"} " << st.late << '\n';
   }
+  header(o, "aotrack_stage_errors_total", "counter",
+         "Frames a stage failed on with an exception (counted as failed frames).");
+  for (const runtime::StageReport& st : r.stages) {
+    o << "aotrack_stage_errors_total{stage=\"" << st.name << "\"} " << st.errors << '\n';
+  }
   header(o, "aotrack_stage_queue_depth", "gauge", "Frames waiting for each stage.");
   for (const runtime::StageReport& st : r.stages) {
     o << "aotrack_stage_queue_depth{stage=\"" << st.name << "\"} " << st.waiting << '\n';
@@ -100,6 +105,16 @@ std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatu
     o << "aotrack_meta_samples_total{kind=\"nav\"} " << s.meta->nav_samples << '\n'
       << "aotrack_meta_samples_total{kind=\"attitude\"} " << s.meta->attitude_samples << '\n';
   }
+  if (s.outputs) {
+    header(o, "aotrack_track_lines_total", "counter", "Track lines (JSON) by outcome.");
+    o << "aotrack_track_lines_total{outcome=\"written\"} " << s.outputs->lines << '\n'
+      << "aotrack_track_lines_total{outcome=\"lost\"} " << s.outputs->lines_lost << '\n';
+    header(o, "aotrack_track_write_errors_total", "counter", "Failed writes of the tracks file.");
+    o << "aotrack_track_write_errors_total " << s.outputs->write_errors << '\n';
+    header(o, "aotrack_track_datagrams_total", "counter", "Track datagrams by outcome.");
+    o << "aotrack_track_datagrams_total{outcome=\"sent\"} " << s.outputs->udp_sent << '\n'
+      << "aotrack_track_datagrams_total{outcome=\"error\"} " << s.outputs->udp_errors << '\n';
+  }
   header(o, "aotrack_up", "gauge", "Subsystem health, 1 = ok.");
   o << "aotrack_up{subsystem=\"camera\"} " << (s.camera_connected ? 1 : 0) << '\n'
     << "aotrack_up{subsystem=\"meta\"} " << (s.meta_fresh ? 1 : 0) << '\n'
@@ -130,6 +145,13 @@ nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus
                  {"attitude_samples", s.meta->attitude_samples},
                  {"rejected", s.meta->parse_errors}};
   }
+  if (s.outputs) {
+    j["outputs"] = {{"track_lines", s.outputs->lines},
+                    {"track_lines_lost", s.outputs->lines_lost},
+                    {"write_errors", s.outputs->write_errors},
+                    {"udp_sent", s.outputs->udp_sent},
+                    {"udp_errors", s.outputs->udp_errors}};
+  }
   j["frames"] = {{"submitted", r.submitted},         {"completed", r.completed},
                  {"dropped_input", r.dropped_input}, {"dropped_late", r.dropped_late},
                  {"failed", r.failed},               {"degraded", r.degraded},
@@ -144,6 +166,7 @@ nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus
   for (const runtime::StageReport& st : r.stages) {
     stages[st.name] = {{"latency", lat(st.latency)},
                        {"deadline_misses", st.late},
+                       {"errors", st.errors},
                        {"queue_depth", st.waiting},
                        {"queue_depth_max", st.waiting_max}};
   }

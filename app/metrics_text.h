@@ -19,6 +19,10 @@ struct MetaCounters {
   std::uint64_t datagrams = 0, nav_samples = 0, attitude_samples = 0, parse_errors = 0;
 };
 
+struct OutputCounters {
+  std::uint64_t lines = 0, lines_lost = 0, write_errors = 0, udp_sent = 0, udp_errors = 0;
+};
+
 struct ServiceStatus {
   std::string state = "starting";  // starting | running | degraded | stopping
   std::int64_t active_tracks = 0;
@@ -34,6 +38,7 @@ struct ServiceStatus {
   std::vector<std::string> faults;  // current degradations, human-readable
   std::optional<CameraCounters> camera;  // live sources
   std::optional<MetaCounters> meta;      // live meta inputs
+  std::optional<OutputCounters> outputs;  // the track outputs
 };
 
 std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatus& s);

@@ -7,6 +7,9 @@
 #include "runtime/pacer.h"
 
 namespace aotrack::app {
+namespace {
+constexpr core::UtcNs kServiceSliceNs = 500'000'000;
+}  // namespace
 
 FeedResult feed_replay(FeedContext& ctx, const sequence::LoadedSequence& seq,
                        std::vector<sequence::ReplayEvent> events, const ReplayFeedOptions& opt) {
@@ -19,7 +22,7 @@ FeedResult feed_replay(FeedContext& ctx, const sequence::LoadedSequence& seq,
   }
   std::stable_sort(events.begin(), events.end(),
                    [](const auto& x, const auto& y) { return x.recorded_utc < y.recorded_utc; });
-  runtime::RealSleeper sleeper;
+  runtime::RealSleeper sleeper(ctx.stop);
   runtime::Pacer pacer(ctx.clock, sleeper, opt.speed);
   pacer.start(events.front().recorded_utc);
   for (const sequence::ReplayEvent& e : events) {
@@ -28,7 +31,19 @@ FeedResult feed_replay(FeedContext& ctx, const sequence::LoadedSequence& seq,
       break;
     }
     ctx.service_tick();
-    const core::UtcNs wall = pacer.wait_until(e.recorded_utc);
+    // Waits in slices, so that a long gap in the recorded times neither holds off a stop (the
+    // stop signal wakes the wait) nor starves the SIGHUP reload and the systemd watchdog.
+    const core::UtcNs wall = pacer.wall_for(e.recorded_utc);
+    if (opt.speed > 0) {
+      while (ctx.clock.now() < wall && !ctx.stop_requested()) {
+        sleeper.sleep_until(std::min(wall, ctx.clock.now() + kServiceSliceNs));
+        ctx.service_tick();
+      }
+      if (ctx.stop_requested()) {
+        res.stopped_early = true;
+        break;
+      }
+    }
     switch (e.kind) {
       case sequence::ReplayEvent::Kind::kNav:
         ctx.meta.push_nav(seq.nav[e.index]);

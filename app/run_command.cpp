@@ -101,19 +101,25 @@ int run(const RunArgs& a) {
     std::cerr << "aotrack run: " << why << '\n';
     return kExitFailure;
   }
-  const FeedResult& fed = (*daemon)->serve();
+  (*daemon)->serve();
+  (*daemon)->log_suppressed();
   const nlohmann::json summary = (*daemon)->summary();
   std::cerr << "# aotrack run: summary\n" << summary.dump(2) << '\n';
+  int rc = kExitOk;
   if (!a.summary_json.empty()) {
     std::ofstream out(a.summary_json);
     out << summary.dump(2) << '\n';
-    if (!out) std::cerr << "aotrack run: cannot write " << a.summary_json << '\n';
+    out.close();
+    if (!out) {
+      std::cerr << "aotrack run: cannot write " << a.summary_json << '\n';
+      rc = kExitFailure;
+    }
   }
-  if (!fed.failure.empty()) {
-    std::cerr << "aotrack run: " << fed.failure << '\n';
-    return kExitFailure;
+  for (const std::string& p : (*daemon)->problems()) {
+    std::cerr << "aotrack run: " << p << '\n';
+    rc = kExitFailure;
   }
-  return kExitOk;
+  return rc;
 }
 
 }  // namespace

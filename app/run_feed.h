@@ -16,6 +16,7 @@
 #include "pipeline/frame_chain.h"
 #include "pipeline/shared_meta_feed.h"
 #include "runtime/frame_pipeline.h"
+#include "runtime/stop_signal.h"
 #include "sequence/replay_schedule.h"
 #include "sequence/sequence_loader.h"
 
@@ -30,6 +31,7 @@ struct FeedContext {
   std::function<bool()> stop_requested;
   std::function<void()> service_tick;  // SIGHUP reload, watchdog: called between inputs
   std::int64_t max_frames = 0;         // 0: no limit
+  const runtime::StopSignal* stop = nullptr;  // wakes the replay's waits at once (optional)
 };
 
 struct FeedResult {

@@ -9,6 +9,8 @@
 #include <atomic>
 #include <thread>
 
+#include "runtime/stop_signal.h"
+
 namespace aotrack::app {
 
 class SignalWatcher {
@@ -17,6 +19,9 @@ class SignalWatcher {
     sigemptyset(&set_);
     for (int s : {SIGINT, SIGTERM, SIGHUP, SIGUSR1}) sigaddset(&set_, s);
     pthread_sigmask(SIG_BLOCK, &set_, nullptr);
+    // A reader that closes the tracks pipe is an output error (EPIPE, counted and reported),
+    // not a reason for the kernel to kill the daemon before it can say so.
+    ::signal(SIGPIPE, SIG_IGN);
     thread_ = std::thread([this] {
       for (;;) {
         int sig = 0;
@@ -25,7 +30,7 @@ class SignalWatcher {
         if (sig == SIGHUP) {
           reload_.store(true);
         } else {
-          stop_.store(true);
+          stop_.request();
         }
       }
     });
@@ -37,13 +42,15 @@ class SignalWatcher {
   SignalWatcher(const SignalWatcher&) = delete;
   SignalWatcher& operator=(const SignalWatcher&) = delete;
 
-  bool stop_requested() const { return stop_.load(); }
+  bool stop_requested() const { return stop_.requested(); }
+  // Wakes waits (the replay pacer's) the moment SIGINT/SIGTERM arrives.
+  const runtime::StopSignal& stop_signal() const { return stop_; }
   bool take_reload() { return reload_.exchange(false); }
 
  private:
   sigset_t set_{};
   std::thread thread_;
-  std::atomic<bool> stop_{false};
+  runtime::StopSignal stop_;
   std::atomic<bool> reload_{false};
 };
 

@@ -4,6 +4,7 @@ add_library(aotrack_config
   camera_yaml.cpp
   daemon_config.cpp
   algorithm_config.cpp
+  net_address.cpp
 )
 target_link_libraries(aotrack_config
   PUBLIC aotrack_core aotrack_runtime aotrack_flare aotrack_detectors aotrack_tracking yaml-cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "config/camera_yaml.h"
+#include "config/net_address.h"
 #include "config/yaml_reader.h"
 
 namespace aotrack::config {
@@ -160,7 +161,12 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     AOTRACK_TRY(att, m.opt_integer("attitude_udp_port", 1, 65535));
     AOTRACK_TRY(age, m.opt_number("max_age_s", 0.01, 60));
     AOTRACK_CHECK(m.finish());
-    if (bind) c.meta.bind_address = *bind;
+    if (bind) {
+      if (const std::string e = check_ip_literal(*bind); !e.empty()) {
+        return m.error("bind_address", e);
+      }
+      c.meta.bind_address = *bind;
+    }
     if (nmea) c.meta.nmea_port = static_cast<int>(*nmea);
     if (att) c.meta.attitude_port = static_cast<int>(*att);
     if (age) c.meta.max_age_s = *age;
@@ -189,10 +195,7 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     AOTRACK_CHECK(o.finish());
     if (tracks) c.outputs.tracks_file = *tracks;
     if (udp) {
-      const std::size_t colon = udp->rfind(':');
-      if (colon == std::string::npos || colon == 0 || colon + 1 == udp->size()) {
-        return o.error("tracks_udp", "expected host:port, got '" + *udp + "'");
-      }
+      if (auto hp = parse_host_port(*udp); !hp) return o.error("tracks_udp", hp.error().message);
       c.outputs.udp_address = *udp;
     }
     if (preview) c.outputs.preview_dir = *preview;
@@ -209,7 +212,12 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     AOTRACK_TRY(bind, s.opt_text("bind_address"));
     AOTRACK_TRY(port, s.opt_integer("port", 0, 65535));
     AOTRACK_CHECK(s.finish());
-    if (bind) c.status.bind_address = *bind;
+    if (bind) {
+      if (const std::string e = check_ip_literal(*bind); !e.empty()) {
+        return s.error("bind_address", e);
+      }
+      c.status.bind_address = *bind;
+    }
     if (port) c.status.port = static_cast<int>(*port);
   }
   AOTRACK_TRY(level, root.opt_choice("log_level", {"trace", "debug", "info", "warn", "error"}));

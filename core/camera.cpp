@@ -22,8 +22,12 @@ Intrinsics Intrinsics::from_hfov(int width, int height, double hfov_rad) {
 
 std::string Intrinsics::validate() const {
   std::ostringstream e;
-  if (width <= 0 || width > 65536) e << "width " << width << " outside 1..65536; ";
-  if (height <= 0 || height > 65536) e << "height " << height << " outside 1..65536; ";
+  if (width < kMinImageSide || width > kMaxImageSide) {
+    e << "width " << width << " outside " << kMinImageSide << ".." << kMaxImageSide << "; ";
+  }
+  if (height < kMinImageSide || height > kMaxImageSide) {
+    e << "height " << height << " outside " << kMinImageSide << ".." << kMaxImageSide << "; ";
+  }
   if (!(fx > 0) || !std::isfinite(fx)) e << "fx " << fx << " must be positive; ";
   if (!(fy > 0) || !std::isfinite(fy)) e << "fy " << fy << " must be positive; ";
   if (!std::isfinite(cx) || cx < -0.5 * width || cx > 1.5 * width) {
@@ -42,6 +46,17 @@ std::string Intrinsics::validate() const {
   std::string s = e.str();
   if (s.size() >= 2) s.resize(s.size() - 2);
   return s;
+}
+
+std::string check_image_size(int width, int height) {
+  if (width >= kMinImageSide && width <= kMaxImageSide && height >= kMinImageSide &&
+      height <= kMaxImageSide) {
+    return {};
+  }
+  std::ostringstream e;
+  e << "image is " << width << "x" << height << ": each side must be " << kMinImageSide << ".."
+    << kMaxImageSide << " px";
+  return e.str();
 }
 
 CameraModel::CameraModel(const Intrinsics& k, const Eigen::Matrix3d& R_CB) : k_(k), R_CB_(R_CB) {

@@ -23,6 +23,11 @@ struct Distortion {
   bool is_zero() const { return k1 == 0 && k2 == 0 && p1 == 0 && p2 == 0 && k3 == 0; }
 };
 
+// The smallest image side the algorithms accept [px]: below it the flare filter's and the
+// detectors' coarse levels (halvings, structuring elements) have no pixels left.
+constexpr int kMinImageSide = 16;
+constexpr int kMaxImageSide = 65536;
+
 struct Intrinsics {
   int width = 0;   // [px]
   int height = 0;  // [px]
@@ -35,9 +40,13 @@ struct Intrinsics {
   // An ideal pinhole of the given horizontal field of view with the principal point at the
   // image centre ((w - 1) / 2, (h - 1) / 2) and square pixels.
   static Intrinsics from_hfov(int width, int height, double hfov_rad);
-  // Every violated constraint, named; empty when valid.
+  // Every violated constraint, named; empty when valid. Sides in kMinImageSide..kMaxImageSide.
   std::string validate() const;
 };
+
+// Empty when a w x h image has both sides in kMinImageSide..kMaxImageSide; else what is wrong,
+// e.g. "image is 3x3: each side must be 16..65536 px".
+std::string check_image_size(int width, int height);
 
 // Result of projecting a direction.
 struct Projection {

@@ -12,6 +12,9 @@ std::string check_frame(const cv::Mat& image, const core::CameraModel& camera, c
     e << name << ": expected a non-empty 8-bit single-channel image";
     return e.str();
   }
+  if (const std::string size = core::check_image_size(image.cols, image.rows); !size.empty()) {
+    return std::string(name) + ": " + size;
+  }
   const core::Intrinsics& k = camera.intrinsics();
   if (k.width != image.cols || k.height != image.rows) {
     e << name << ": image is " << image.cols << "x" << image.rows << " but the camera model is "

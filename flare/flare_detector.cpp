@@ -16,6 +16,9 @@ std::optional<core::Error> check_image(const cv::Mat& image, const core::CameraM
     return core::Error{"flare: image must be 8-bit single channel (CV_8UC1), got type " +
                        std::to_string(image.type())};
   }
+  if (const std::string size = core::check_image_size(image.cols, image.rows); !size.empty()) {
+    return core::Error{"flare: " + size};
+  }
   const auto& k = camera.intrinsics();
   if (image.cols != k.width || image.rows != k.height) {
     std::ostringstream s;

@@ -1,7 +1,7 @@
-# fuzz: libFuzzer targets for the untrusted-input readers (CSV, YAML, ULog). Built only with
-# -DAOTRACK_FUZZ=ON in a clang build tree (`make fuzz`); every library is then compiled with
-# -fsanitize=fuzzer-no-link,address,undefined (set at the top level) and each target links
-# libFuzzer's main. Seed corpora: fuzz/corpus/<target>/ (a few KB).
+# fuzz: libFuzzer targets for the untrusted-input readers (CSV, YAML, ULog, live meta, frame
+# files). Built only with -DAOTRACK_FUZZ=ON in a clang build tree (`make fuzz`); every library is
+# then compiled with -fsanitize=fuzzer-no-link,address,undefined (set at the top level) and each
+# target links libFuzzer's main. Seed corpora: fuzz/corpus/<target>/ (a few KB).
 function(aotrack_add_fuzzer name)
   cmake_parse_arguments(F "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${F_SOURCES})
@@ -15,3 +15,4 @@ aotrack_add_fuzzer(fuzz_csv SOURCES fuzz_csv.cpp LIBS aotrack_capture)
 aotrack_add_fuzzer(fuzz_yaml SOURCES fuzz_yaml.cpp LIBS aotrack_config aotrack_sequence)
 aotrack_add_fuzzer(fuzz_ulog SOURCES fuzz_ulog.cpp LIBS aotrack_capture)
 aotrack_add_fuzzer(fuzz_meta SOURCES fuzz_meta.cpp LIBS aotrack_capture)
+aotrack_add_fuzzer(fuzz_frame SOURCES fuzz_frame.cpp LIBS aotrack_sequence)

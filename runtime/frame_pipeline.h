@@ -30,7 +30,9 @@
 #include <functional>
 #include <memory>
 #include <mutex>
+#include <exception>
 #include <stdexcept>
+#include <string>
 #include <tuple>
 #include <utility>
 
@@ -47,6 +49,7 @@ struct PipelineFrame {
   // Set by the detector branches, which run concurrently; merged before fusion.
   bool morph_late = false;
   bool diff_late = false;
+  std::string morph_failure, diff_failure;
 };
 
 template <class Payload>
@@ -160,9 +163,10 @@ class FramePipeline {
 
   // Runs one stage with the deadline check; returns false when the frame is late (and does not
   // run it). `late_flag` receives the lateness (the ticket for serial stages, a per-branch flag
-  // for the concurrent detectors).
+  // for the concurrent detectors). An exception out of the stage is the frame's failure, never
+  // the process's: it is counted (errors) and its message goes to `failure` ("<stage>: what").
   template <class Fn>
-  bool run_stage(Stage s, Frame& f, bool& late_flag, Fn&& fn) {
+  bool run_stage(Stage s, Frame& f, bool& late_flag, std::string& failure, Fn&& fn) {
     const core::UtcNs t0 = clock_.now();
     if (t0 > f.ticket.deadline_utc) {
       late_flag = true;
@@ -172,10 +176,29 @@ class FramePipeline {
     // Isolated: a stage waiting inside its own parallel loops (OpenCV's and the detectors' run on
     // TBB) takes only its own tasks, never a concurrent stage's, which would hold this frame up
     // by however long the other stage's task runs.
-    oneapi::tbb::this_task_arena::isolate([&] { fn(); });
+    try {
+      oneapi::tbb::this_task_arena::isolate([&] { fn(); });
+    } catch (const std::exception& e) {
+      failure = std::string(stage_name(s)) + ": " + e.what();
+    } catch (...) {
+      failure = std::string(stage_name(s)) + ": unknown exception";
+    }
+    if (!failure.empty()) sc(s).errors.fetch_add(1, std::memory_order_relaxed);
     sc(s).latency.record(clock_.now() - t0);
     sc(s).ran.fetch_add(1, std::memory_order_relaxed);
     return true;
+  }
+  // A stage that has the frame to itself: its exception fails the frame at once.
+  template <class Fn>
+  bool run_stage_or_fail(Stage s, Frame& f, bool& late_flag, Fn&& fn) {
+    std::string failure;
+    const bool ran = run_stage(s, f, late_flag, failure, std::forward<Fn>(fn));
+    if (!failure.empty()) fail(f, std::move(failure));
+    return ran;
+  }
+  void fail(Frame& f, std::string why) {
+    f.ticket.fate = FrameFate::kFailed;
+    f.ticket.failure = std::move(why);
   }
 
   // Admission control: a frame with less time left than completed frames have recently needed
@@ -215,20 +238,20 @@ class FramePipeline {
     bool late = false;
     std::string err;
     bool ok = true;
-    if (!run_stage(Stage::kDecode, f, late, [&] { ok = stages_.decode(f, err); })) {
+    if (!run_stage_or_fail(Stage::kDecode, f, late, [&] { ok = stages_.decode(f, err); })) {
       mark_late(f, Stage::kDecode);
-    } else if (!ok) {
-      f.ticket.fate = FrameFate::kFailed;
-      f.ticket.failure = err;
+    } else if (!ok && f.ticket.fate == FrameFate::kCompleted) {
+      fail(f, err);
     }
   }
   void do_flare(Frame& f) {
     if (f.ticket.fate != FrameFate::kCompleted) return;
     bool late = false;
-    if (!run_stage(Stage::kFlare, f, late, [&] { stages_.flare(f); })) {
+    if (!run_stage_or_fail(Stage::kFlare, f, late, [&] { stages_.flare(f); })) {
       mark_late(f, Stage::kFlare);
       return;
     }
+    if (f.ticket.fate != FrameFate::kCompleted) return;
     if (cfg_.degrade_slack_ns > 0 && f.ticket.deadline_utc - clock_.now() < cfg_.degrade_slack_ns) {
       f.ticket.degraded = true;
       counters_.degraded.fetch_add(1, std::memory_order_relaxed);
@@ -236,27 +259,31 @@ class FramePipeline {
   }
   void do_morph(Frame& f) {
     if (f.ticket.fate != FrameFate::kCompleted) return;
-    run_stage(Stage::kMorph, f, f.morph_late, [&] { stages_.detect_morph(f); });
+    run_stage(Stage::kMorph, f, f.morph_late, f.morph_failure, [&] { stages_.detect_morph(f); });
   }
   void do_diff(Frame& f) {
     if (f.ticket.fate != FrameFate::kCompleted || f.ticket.degraded) return;
-    run_stage(Stage::kDiff, f, f.diff_late, [&] { stages_.detect_diff(f); });
+    run_stage(Stage::kDiff, f, f.diff_late, f.diff_failure, [&] { stages_.detect_diff(f); });
   }
   void do_fuse(Frame& f) {
     if (f.ticket.fate != FrameFate::kCompleted) return;
+    if (!f.morph_failure.empty() || !f.diff_failure.empty()) {
+      fail(f, !f.morph_failure.empty() ? f.morph_failure : f.diff_failure);
+      return;
+    }
     if (f.morph_late || f.diff_late) {
       mark_late(f, f.morph_late ? Stage::kMorph : Stage::kDiff);
       return;
     }
     bool late = false;
-    if (!run_stage(Stage::kFusion, f, late, [&] { stages_.fuse(f); })) {
+    if (!run_stage_or_fail(Stage::kFusion, f, late, [&] { stages_.fuse(f); })) {
       mark_late(f, Stage::kFusion);
     }
   }
   void do_track_and_sink(Frame& f) {
     if (f.ticket.fate == FrameFate::kCompleted) {
       bool late = false;
-      if (!run_stage(Stage::kTrack, f, late, [&] { stages_.track(f); })) {
+      if (!run_stage_or_fail(Stage::kTrack, f, late, [&] { stages_.track(f); })) {
         mark_late(f, Stage::kTrack);
       }
     }

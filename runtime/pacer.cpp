@@ -6,6 +6,10 @@
 namespace aotrack::runtime {
 
 void RealSleeper::sleep_until(core::UtcNs wall) {
+  if (stop_ != nullptr) {
+    stop_->wait_until(wall);
+    return;
+  }
   timespec ts{};
   ts.tv_sec = static_cast<time_t>(wall / core::kNsPerSecond);
   ts.tv_nsec = static_cast<long>(wall % core::kNsPerSecond);

@@ -5,6 +5,7 @@
 #include <cstdint>
 
 #include "core/clock.h"
+#include "runtime/stop_signal.h"
 
 namespace aotrack::runtime {
 
@@ -15,10 +16,15 @@ class Sleeper {
   virtual void sleep_until(core::UtcNs wall) = 0;
 };
 
-// Sleeps on CLOCK_REALTIME (the core::SystemClock's scale), restarting after signals.
+// Waits on CLOCK_REALTIME (the core::SystemClock's scale). With a StopSignal the wait ends
+// early when a stop is requested (the caller checks it before its next step).
 class RealSleeper final : public Sleeper {
  public:
+  explicit RealSleeper(const StopSignal* stop = nullptr) : stop_(stop) {}
   void sleep_until(core::UtcNs wall) override;
+
+ private:
+  const StopSignal* stop_;
 };
 
 // For tests: "sleeping" moves the manual clock forward to the wake-up time.

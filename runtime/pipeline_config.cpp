@@ -66,6 +66,7 @@ PipelineReport make_report(const PipelineCounters& c, std::int64_t input_depth,
     o.latency = s.latency.summary();
     o.ran = s.ran.load();
     o.late = s.late.load();
+    o.errors = s.errors.load();
     o.waiting = s.waiting.load();
     o.waiting_max = s.waiting_max.load();
   }

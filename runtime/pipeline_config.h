@@ -39,7 +39,7 @@ const char* stage_name(Stage s);
 enum class FrameFate {
   kCompleted,  // every stage ran (differencing possibly skipped: degraded)
   kLate,       // a stage found it past its deadline; later stages did not run
-  kFailed,     // decode failed
+  kFailed,     // decode failed, or a stage threw; later stages did not run
 };
 const char* fate_name(FrameFate f);
 
@@ -53,7 +53,7 @@ struct FrameTicket {
   bool degraded = false;         // differencing skipped to meet the deadline
   FrameFate fate = FrameFate::kCompleted;
   Stage late_at = Stage::kCount;  // stage that found the frame late
-  std::string failure;            // decode error, when kFailed
+  std::string failure;            // why, when kFailed ("<stage>: <reason>")
 };
 
 // Always-on counters. All members are safe to read while the pipeline runs.
@@ -61,6 +61,7 @@ struct StageCounters {
   LatencyHistogram latency;              // time inside the stage
   std::atomic<std::uint64_t> ran{0};     // frames processed
   std::atomic<std::uint64_t> late{0};    // frames found past their deadline here
+  std::atomic<std::uint64_t> errors{0};  // frames on which the stage threw (then failed)
   std::atomic<std::int64_t> waiting{0};  // frames sent to the stage and not yet started
   std::atomic<std::int64_t> waiting_max{0};
 };
@@ -89,6 +90,7 @@ struct StageReport {
   LatencySummary latency;
   std::uint64_t ran = 0;
   std::uint64_t late = 0;
+  std::uint64_t errors = 0;
   std::int64_t waiting = 0;
   std::int64_t waiting_max = 0;
 };

@@ -6,6 +6,7 @@ add_library(aotrack_sequence
   sequence_csv_write.cpp
   sequence_writer.cpp
   frame_image.cpp
+  image_header.cpp
   sequence_yaml.cpp
   sequence_loader.cpp
   frame_reader.cpp

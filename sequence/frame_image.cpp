@@ -3,6 +3,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "core/camera.h"
+#include "sequence/image_header.h"
+
 namespace aotrack::sequence {
 
 core::Result<cv::Mat> to_mono(const cv::Mat& image, FrameDepth depth) {
@@ -33,10 +36,23 @@ core::Result<cv::Mat> to_mono(const cv::Mat& image, FrameDepth depth) {
   return mono;
 }
 
-core::Result<cv::Mat> read_frame_image(const std::filesystem::path& file, FrameDepth depth) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(file, ec)) {
-    return core::Error{file.string() + ": frame file missing"};
+core::Result<cv::Mat> read_frame_image(const std::filesystem::path& file, FrameDepth depth,
+                                       std::optional<cv::Size> expected) {
+  auto header = read_image_header(file);
+  if (!header) return header.error();
+  if (*header) {
+    const ImageHeader& h = **header;
+    const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);
+    if (expected && (h.width != expected->width || h.height != expected->height)) {
+      return core::Error{file.string() + ": frame is " + size + " (its header; not decoded), " +
+                         "expected " + std::to_string(expected->width) + "x" +
+                         std::to_string(expected->height)};
+    }
+    if (h.width > core::kMaxImageSide || h.height > core::kMaxImageSide) {
+      return core::Error{file.string() + ": header declares " + size + ", more than " +
+                         std::to_string(core::kMaxImageSide) + " px a side (not decoded)"};
+    }
+    if (auto s = check_image_complete(file, h); !s) return s.error();
   }
   cv::Mat img;
   try {

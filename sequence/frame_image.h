@@ -10,6 +10,7 @@
 // Thread-safe.
 
 #include <filesystem>
+#include <optional>
 #include <opencv2/core/mat.hpp>
 
 #include "core/result.h"
@@ -19,8 +20,12 @@ namespace aotrack::sequence {
 
 enum class FrameDepth { kKeep, k8 };
 
+// The header is read first (sequence/image_header.h): a file whose header is cut short, whose
+// data is truncated, that declares more than core::kMaxImageSide a side or, with `expected`,
+// another size, is an error naming the file, and is not decoded.
 core::Result<cv::Mat> read_frame_image(const std::filesystem::path& file,
-                                       FrameDepth depth = FrameDepth::kKeep);
+                                       FrameDepth depth = FrameDepth::kKeep,
+                                       std::optional<cv::Size> expected = std::nullopt);
 // Converts a decoded image (any of the above types) to mono by the same rule.
 core::Result<cv::Mat> to_mono(const cv::Mat& image, FrameDepth depth = FrameDepth::kKeep);
 // Writes CV_8UC1/CV_16UC1/CV_8UC3/CV_16UC3 as PNG (or PGM/TIFF by the extension).

@@ -73,8 +73,9 @@ core::Result<cv::Mat> FrameReader::read(std::size_t row) {
   if (!video_) {
     const auto file = file_of(row);
     if (file.empty()) return core::Error{"camera '" + camera_.id + "': bad frame pattern"};
-    auto m = sequence::read_frame_image(file, depth_);
-    if (!m) return m.error();
+    const auto& k = camera_.intrinsics;
+    auto m = sequence::read_frame_image(file, depth_, cv::Size(k.width, k.height));
+    if (!m) return core::Error{m.error().message + " (camera '" + camera_.id + "')"};
     return check_size(std::move(*m), file.string());
   }
   Video& v = *video_;

@@ -9,6 +9,7 @@
 #include "core/angles.h"
 #include "core/meta_feed.h"
 #include "sequence/frame_reader.h"
+#include "sequence/image_header.h"
 #include "sequence/sequence_csv.h"
 #include "sequence/sequence_yaml.h"
 #include "sequence/truth_boxes.h"
@@ -76,6 +77,71 @@ void add_warnings(SequenceCheck& c, const core::Diagnostics& w, int max_listed) 
   }
 }
 
+// Frame intervals longer than gap_frame_periods median periods (and the largest).
+void warn_frame_gaps(SequenceCheck& c, CameraCheck& cc, const CsvTable<core::FrameTimestamp>& table,
+                     const std::string& file, const CheckOptions& opt) {
+  if (table.rows.size() < 3 || cc.frames.median_rate_hz <= 0) return;
+  const double period_s = 1.0 / cc.frames.median_rate_hz;
+  const double limit_s = opt.gap_frame_periods * period_s;
+  int listed = 0;
+  for (std::size_t i = 1; i < table.rows.size(); ++i) {
+    const double dt = static_cast<double>(table.rows[i].utc_ns - table.rows[i - 1].utc_ns) * 1e-9;
+    if (dt <= limit_s) continue;
+    ++cc.frame_gaps;
+    if (++listed <= opt.max_listed_per_file) {
+      std::ostringstream m;
+      m << "gap of " << std::fixed << std::setprecision(3) << dt << " s ("
+        << std::setprecision(0) << dt / period_s << " frame periods) before frame_index "
+        << table.rows[i].frame_index << ": a real-time replay waits it out";
+      add(c, core::Severity::kWarning, file, table.rows[i].line, m.str());
+    }
+  }
+  if (cc.frame_gaps > opt.max_listed_per_file) {
+    add(c, core::Severity::kWarning, file, 0,
+        std::to_string(cc.frame_gaps) + " frame gaps in all");
+  }
+}
+
+// Every image file's header (fast: no decoding): readable, complete, the camera's size. Returns
+// the rows whose file is bad.
+std::vector<bool> check_frame_headers(SequenceCheck& c, CameraCheck& cc, const FrameReader& reader,
+                         const CsvTable<core::FrameTimestamp>& table, const std::string& file,
+                         const CheckOptions& opt) {
+  const core::Intrinsics& k = cc.spec.intrinsics;
+  int listed = 0;
+  std::error_code ec;
+  std::vector<bool> bad(reader.size(), false);
+  for (std::size_t i = 0; i < reader.size(); ++i) {
+    const fs::path f = reader.file_of(i);
+    if (!fs::is_regular_file(f, ec)) continue;  // reported as missing
+    std::string problem;
+    auto h = read_image_header(f);
+    if (!h) {
+      problem = h.error().message;
+    } else if (!*h) {
+      problem = f.string() + ": not a PNG, PGM/PPM, TIFF or JPEG file (unknown first bytes)";
+    } else if ((*h)->width != k.width || (*h)->height != k.height) {
+      problem = f.string() + ": frame is " + std::to_string((*h)->width) + "x" +
+                std::to_string((*h)->height) + " (its header), camera '" + cc.id + "' is " +
+                std::to_string(k.width) + "x" + std::to_string(k.height);
+    } else if (auto s = check_image_complete(f, **h); !s) {
+      problem = s.error().message;
+    }
+    if (problem.empty()) continue;
+    bad[i] = true;
+    ++cc.bad_frames;
+    if (++listed <= opt.max_listed_per_file) {
+      add(c, core::Severity::kError, file, table.rows[i].line,
+          "frame_index " + std::to_string(table.rows[i].frame_index) + ": " + problem);
+    }
+  }
+  if (cc.bad_frames > opt.max_listed_per_file) {
+    add(c, core::Severity::kError, file, 0,
+        std::to_string(cc.bad_frames) + " bad frame files in all");
+  }
+  return bad;
+}
+
 std::string type_text(const cv::Mat& m) {
   std::ostringstream s;
   s << (m.depth() == CV_16U ? "16-bit" : "8-bit") << " mono " << m.cols << "x" << m.rows;
@@ -109,6 +175,10 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
     } else {
       add_warnings(c, n->warnings, opt.max_listed_per_file);
       nav = std::move(n->rows);
+      if (nav.empty()) {
+        add(c, core::Severity::kWarning, resolve(d.nav->file).string(), 0,
+            "no nav samples: no frame has a position (no sun-based flare line, no sky mask)");
+      }
       std::vector<core::UtcNs> t;
       for (const auto& s : nav) t.push_back(s.utc_ns);
       c.nav = stream_timing(t, d.nav->max_gap_s);
@@ -121,6 +191,11 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
     } else {
       add_warnings(c, a->warnings, opt.max_listed_per_file);
       att = std::move(a->rows);
+      if (att.empty()) {
+        add(c, core::Severity::kWarning, resolve(d.attitude->file).string(), 0,
+            "no attitude samples: no frame has an attitude (tracking falls back to the images' "
+            "own rotation)");
+      }
       std::vector<core::UtcNs> t;
       for (const auto& s : att) t.push_back(s.utc_ns);
       c.attitude = stream_timing(t, d.attitude->max_gap_s);
@@ -150,6 +225,7 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
     if (table->rows.empty()) {
       add(c, core::Severity::kWarning, ts_file.string(), 0, "no frames listed");
     }
+    warn_frame_gaps(c, cc, *table, ts_file.string(), opt);
     for (const auto& r : table->rows) {
       const core::FrameMeta m = feed.at(r.utc_ns);
       if (m.valid()) ++cc.frames_meta_valid;
@@ -165,6 +241,7 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
       c.cameras.push_back(std::move(cc));
       continue;
     }
+    std::vector<bool> bad_rows;
     if (cam.frames->kind == core::FramesKind::kImages) {
       int listed = 0;
       for (std::size_t i = 0; i < (*reader)->size(); ++i) {
@@ -182,6 +259,7 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
         add(c, core::Severity::kError, ts_file.string(), 0,
             std::to_string(cc.missing_files) + " frame files missing in all");
       }
+      bad_rows = check_frame_headers(c, cc, **reader, *table, ts_file.string(), opt);
     } else {
       cv::VideoCapture cap(resolve(cam.frames->path).string());
       const double n = cap.get(cv::CAP_PROP_FRAME_COUNT);
@@ -196,7 +274,7 @@ SequenceCheck check_sequence(const fs::path& dir_in, const CheckOptions& opt) {
     int decode_errors = 0;
     for (std::size_t i = 0; i < (*reader)->size(); ++i) {
       if (cam.frames->kind == core::FramesKind::kImages &&
-          !fs::is_regular_file((*reader)->file_of(i), ec)) {
+          (!fs::is_regular_file((*reader)->file_of(i), ec) || bad_rows.at(i))) {
         continue;  // already reported
       }
       auto img = (*reader)->read(i);
@@ -303,6 +381,8 @@ std::string format_sequence_check(const SequenceCheck& c) {
       timing_line(o, cam.frames, false);
       if (!cam.first_frame_type.empty()) o << "    first frame: " << cam.first_frame_type << "\n";
       if (cam.missing_files > 0) o << "    missing frame files: " << cam.missing_files << "\n";
+      if (cam.bad_frames > 0) o << "    bad frame files: " << cam.bad_frames << "\n";
+      if (cam.frame_gaps > 0) o << "    frame gaps: " << cam.frame_gaps << "\n";
       if (cam.frames.count > 0) {
         o << "    meta at frame time: " << cam.frames_meta_valid << " of " << cam.frames.count
           << " frames valid (" << fmt(100.0 * cam.frames_meta_valid / cam.frames.count, 1)

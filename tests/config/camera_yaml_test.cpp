@@ -60,7 +60,7 @@ TEST(CameraYaml, ErrorsNameLineAndKey) {
   ASSERT_FALSE(both);
   EXPECT_NE(both.error().message.find("either hfov_deg or fx"), std::string::npos);
   auto unknown = parse_camera_yaml(
-      "intrinsics: {width: 10, height: 10, fx: 5}\nmount_deg: {yaw: 1, heading: 2}\n", "cam.yaml");
+      "intrinsics: {width: 40, height: 30, fx: 5}\nmount_deg: {yaw: 1, heading: 2}\n", "cam.yaml");
   ASSERT_FALSE(unknown);
   EXPECT_NE(unknown.error().message.find("cam.yaml:2: key 'mount_deg.heading': unknown key"),
             std::string::npos)

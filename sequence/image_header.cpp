@@ -1,0 +1,241 @@
+#include "sequence/image_header.h"
+
+#include <array>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <vector>
+
+namespace aotrack::sequence {
+namespace {
+
+constexpr std::size_t kHeadBytes = 64 * 1024;  // enough for every header parsed here
+
+std::uint32_t be32(const unsigned char* p) {
+  return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
+         p[3];
+}
+std::uint16_t be16(const unsigned char* p) {
+  return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
+}
+
+core::Result<ImageHeader> parse_png(const std::vector<unsigned char>& b, const std::string& f) {
+  // Signature (8), IHDR length (4), "IHDR", width, height, bit depth, colour type.
+  if (b.size() < 26 || std::memcmp(b.data() + 12, "IHDR", 4) != 0) {
+    return core::Error{f + ": truncated or malformed PNG header (no IHDR chunk)"};
+  }
+  ImageHeader h;
+  h.format = "png";
+  const std::uint32_t w = be32(b.data() + 16), hh = be32(b.data() + 20);
+  if (w == 0 || hh == 0 || w > 0x7fffffffu || hh > 0x7fffffffu) {
+    return core::Error{f + ": PNG header declares a " + std::to_string(w) + "x" +
+                       std::to_string(hh) + " image"};
+  }
+  h.width = static_cast<int>(w);
+  h.height = static_cast<int>(hh);
+  h.bits = b[24];
+  switch (b[25]) {
+    case 0: h.channels = 1; break;
+    case 2: h.channels = 3; break;
+    case 3: h.channels = 3; break;  // palette, decoded to colour
+    case 4: h.channels = 2; break;
+    case 6: h.channels = 4; break;
+    default:
+      return core::Error{f + ": PNG header has colour type " + std::to_string(b[25])};
+  }
+  return h;
+}
+
+// PNM: magic, then width, height and (but for P1/P4) maxval, separated by whitespace and
+// '#' comments, then one whitespace byte before binary data.
+struct PnmParse {
+  ImageHeader h;
+  std::size_t data_offset = 0;
+  int maxval = 1;
+};
+core::Result<PnmParse> parse_pnm(const std::vector<unsigned char>& b, const std::string& f) {
+  PnmParse r;
+  const char kind = static_cast<char>(b[1]);
+  r.h.format = "pnm";
+  r.h.channels = (kind == '3' || kind == '6') ? 3 : 1;
+  std::size_t i = 2;
+  const int fields = (kind == '1' || kind == '4') ? 2 : 3;
+  long v[3] = {0, 0, 1};
+  for (int k = 0; k < fields; ++k) {
+    for (;;) {
+      while (i < b.size() && std::isspace(b[i])) ++i;
+      if (i < b.size() && b[i] == '#') {
+        while (i < b.size() && b[i] != '\n') ++i;
+        continue;
+      }
+      break;
+    }
+    if (i >= b.size() || !std::isdigit(b[i])) {
+      return core::Error{f + ": truncated or malformed PNM header"};
+    }
+    long x = 0;
+    while (i < b.size() && std::isdigit(b[i])) {
+      x = x * 10 + (b[i] - '0');
+      if (x > 0x7fffffffL) return core::Error{f + ": PNM header value out of range"};
+      ++i;
+    }
+    v[k] = x;
+  }
+  if (i >= b.size()) return core::Error{f + ": truncated PNM header"};
+  if (v[0] <= 0 || v[1] <= 0 || v[2] <= 0 || v[2] > 65535) {
+    return core::Error{f + ": PNM header declares " + std::to_string(v[0]) + "x" +
+                       std::to_string(v[1]) + " with maxval " + std::to_string(v[2])};
+  }
+  r.h.width = static_cast<int>(v[0]);
+  r.h.height = static_cast<int>(v[1]);
+  r.maxval = static_cast<int>(v[2]);
+  r.h.bits = r.maxval > 255 ? 16 : 8;
+  r.data_offset = i + 1;  // the single whitespace byte after the last field
+  return r;
+}
+
+core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& b, const std::string& f) {
+  const bool le = b[0] == 'I';
+  auto u16 = [&](std::size_t o) -> std::uint32_t {
+    return le ? (b[o] | (b[o + 1] << 8)) : be16(b.data() + o);
+  };
+  auto u32 = [&](std::size_t o) -> std::uint32_t {
+    return le ? (std::uint32_t{b[o]} | (std::uint32_t{b[o + 1]} << 8) |
+                 (std::uint32_t{b[o + 2]} << 16) | (std::uint32_t{b[o + 3]} << 24))
+              : be32(b.data() + o);
+  };
+  if (b.size() < 8) return core::Error{f + ": truncated TIFF header"};
+  const std::uint32_t ifd = u32(4);
+  if (ifd < 8 || ifd + 2 > b.size()) {
+    return core::Error{f + ": TIFF directory at byte " + std::to_string(ifd) +
+                       " is outside the first " + std::to_string(b.size()) + " bytes"};
+  }
+  const std::uint32_t n = u16(ifd);
+  if (ifd + 2 + 12ull * n > b.size()) return core::Error{f + ": truncated TIFF directory"};
+  ImageHeader h;
+  h.format = "tiff";
+  for (std::uint32_t k = 0; k < n; ++k) {
+    const std::size_t e = ifd + 2 + 12 * k;
+    const std::uint32_t tag = u16(e), type = u16(e + 2);
+    const std::uint32_t value = type == 3 ? u16(e + 8) : u32(e + 8);  // SHORT or LONG
+    if (tag == 256) h.width = static_cast<int>(std::min<std::uint32_t>(value, 0x7fffffff));
+    if (tag == 257) h.height = static_cast<int>(std::min<std::uint32_t>(value, 0x7fffffff));
+    if (tag == 258 && type == 3) h.bits = static_cast<int>(value);  // first sample's
+    if (tag == 277) h.channels = static_cast<int>(value);
+  }
+  if (h.width <= 0 || h.height <= 0) {
+    return core::Error{f + ": TIFF directory has no image width or length"};
+  }
+  return h;
+}
+
+core::Result<ImageHeader> parse_jpeg(const std::vector<unsigned char>& b, const std::string& f) {
+  std::size_t i = 2;
+  while (i + 4 <= b.size()) {
+    if (b[i] != 0xFF) return core::Error{f + ": malformed JPEG marker at byte " + std::to_string(i)};
+    const unsigned char m = b[i + 1];
+    if (m == 0xFF) {  // fill byte
+      ++i;
+      continue;
+    }
+    const std::size_t len = be16(b.data() + i + 2);
+    const bool sof = m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
+    if (sof) {
+      if (i + 10 > b.size()) break;
+      ImageHeader h;
+      h.format = "jpeg";
+      h.bits = b[i + 4];
+      h.height = be16(b.data() + i + 5);
+      h.width = be16(b.data() + i + 7);
+      h.channels = b[i + 9];
+      if (h.width == 0 || h.height == 0) {
+        return core::Error{f + ": JPEG header declares a " + std::to_string(h.width) + "x" +
+                           std::to_string(h.height) + " image"};
+      }
+      return h;
+    }
+    if (len < 2) return core::Error{f + ": malformed JPEG segment at byte " + std::to_string(i)};
+    i += 2 + len;
+  }
+  return core::Error{f + ": truncated JPEG (no frame header in the first " +
+                     std::to_string(b.size()) + " bytes)"};
+}
+
+}  // namespace
+
+core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem::path& file) {
+  const std::string f = file.string();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(file, ec)) return core::Error{f + ": frame file missing"};
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return core::Error{f + ": cannot open for reading"};
+  std::vector<unsigned char> b(kHeadBytes);
+  in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
+  b.resize(static_cast<std::size_t>(in.gcount()));
+  if (b.empty()) return core::Error{f + ": empty file (0 bytes)"};
+  static constexpr std::array<unsigned char, 8> kPng = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  if (b.size() >= 8 && std::memcmp(b.data(), kPng.data(), 8) == 0) {
+    auto h = parse_png(b, f);
+    if (!h) return h.error();
+    return std::optional<ImageHeader>(*h);
+  }
+  if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6') {
+    auto r = parse_pnm(b, f);
+    if (!r) return r.error();
+    return std::optional<ImageHeader>(r->h);
+  }
+  if (b.size() >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
+                        (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42))) {
+    auto h = parse_tiff(b, f);
+    if (!h) return h.error();
+    return std::optional<ImageHeader>(*h);
+  }
+  if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) {
+    auto h = parse_jpeg(b, f);
+    if (!h) return h.error();
+    return std::optional<ImageHeader>(*h);
+  }
+  return std::optional<ImageHeader>{};
+}
+
+core::Status check_image_complete(const std::filesystem::path& file, const ImageHeader& h) {
+  const std::string f = file.string();
+  std::error_code ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, ec);
+  if (ec) return core::Error{f + ": " + ec.message()};
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return core::Error{f + ": cannot open for reading"};
+  if (h.format == "png") {
+    static constexpr unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D',
+                                                0xAE, 0x42, 0x60, 0x82};
+    unsigned char tail[12] = {};
+    if (size >= 12) {
+      in.seekg(static_cast<std::streamoff>(size - 12));
+      in.read(reinterpret_cast<char*>(tail), 12);
+    }
+    if (size < 12 || !in || std::memcmp(tail, kIend, 12) != 0) {
+      return core::Error{f + ": truncated PNG (" + std::to_string(size) +
+                         " bytes, no IEND chunk at the end)"};
+    }
+    return core::ok_status();
+  }
+  if (h.format == "pnm") {
+    std::vector<unsigned char> b(kHeadBytes);
+    in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
+    b.resize(static_cast<std::size_t>(in.gcount()));
+    if (b.size() < 2 || (b[1] != '5' && b[1] != '6')) return core::ok_status();  // ASCII: free form
+    auto r = parse_pnm(b, f);
+    if (!r) return r.error();
+    const std::uintmax_t need = r->data_offset + static_cast<std::uintmax_t>(h.width) * h.height *
+                                                     h.channels * (h.bits > 8 ? 2 : 1);
+    if (size < need) {
+      return core::Error{f + ": truncated PNM (" + std::to_string(size) + " bytes, the header's " +
+                         std::to_string(h.width) + "x" + std::to_string(h.height) + " needs " +
+                         std::to_string(need) + ")"};
+    }
+  }
+  return core::ok_status();
+}
+
+}  // namespace aotrack::sequence
