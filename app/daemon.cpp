@@ -9,6 +9,7 @@
 #include "core/angles.h"
 #include "core/time.h"
 #include "sequence/sequence.h"
+#include "terrain/dtm.h"
 
 namespace aotrack::app {
 namespace {
@@ -64,6 +65,20 @@ core::Status Daemon::open_frames() {
   if (!loaded) return loaded.error();
   seq_ = std::move(*loaded);
   for (const auto& w : seq_.warnings) spdlog::warn("{}", w.to_string());
+  warn_config_cameras_unused();
+  // The config's DTM, when it names one, is the one the replay uses (the user set it for this
+  // run); said, since the sequence may name another.
+  if (cfg_.dtm) {
+    const std::filesystem::path own = seq_.description.dtm.empty()
+                                          ? std::filesystem::path{}
+                                          : sequence::resolve_path(seq_.dir, seq_.description.dtm);
+    const std::filesystem::path mine = std::filesystem::absolute(*cfg_.dtm);
+    if (own.empty() || std::filesystem::absolute(own) != mine) {
+      spdlog::info("dtm: the config's {} instead of the sequence's {}", mine.string(),
+                   own.empty() ? std::string("(none)") : own.string());
+    }
+    seq_.description.dtm = mine;
+  }
   if (!opt_.camera.empty()) {
     auto& cams = seq_.description.cameras;
     cams.erase(std::remove_if(cams.begin(), cams.end(),
@@ -72,6 +87,31 @@ core::Status Daemon::open_frames() {
     if (cams.empty()) return core::Error{"--camera: '" + opt_.camera + "' is not in the sequence"};
   }
   return core::ok_status();
+}
+
+// A replay runs on the sequence's own cameras: the config's are for live sources. Said when they
+// differ, so that a config camera is never ignored in silence.
+void Daemon::warn_config_cameras_unused() const {
+  std::string seq_cams;
+  for (const auto& c : seq_.description.cameras) {
+    seq_cams += (seq_cams.empty() ? "" : ", ") + c.id + " " +
+                std::to_string(c.intrinsics.width) + "x" + std::to_string(c.intrinsics.height);
+  }
+  for (const config::DaemonCamera& c : cfg_.cameras) {
+    const auto& k = c.spec.intrinsics;
+    const auto it = std::find_if(seq_.description.cameras.begin(), seq_.description.cameras.end(),
+                                 [&](const core::CameraSpec& s) { return s.id == c.id; });
+    const std::string mine =
+        "config camera '" + c.id + "' (" + std::to_string(k.width) + "x" + std::to_string(k.height);
+    if (it == seq_.description.cameras.end()) {
+      spdlog::warn("{}) is not in the sequence (cameras: {}): a replay uses the sequence's own "
+                   "camera models; the config's apply to live sources",
+                   mine, seq_cams);
+    } else if (it->intrinsics.width != k.width || it->intrinsics.height != k.height) {
+      spdlog::warn("{}) differs from the sequence's {}x{}: a replay uses the sequence's model",
+                   mine, it->intrinsics.width, it->intrinsics.height);
+    }
+  }
 }
 
 core::Status Daemon::open_chain() {
@@ -141,6 +181,7 @@ core::Status Daemon::open_meta() {
   ucfg.bind_address = cfg_.meta.bind_address;
   ucfg.nmea_port = cfg_.meta.nmea_port;
   ucfg.attitude_port = cfg_.meta.attitude_port;
+  ucfg.max_time_offset_ns = static_cast<std::int64_t>(cfg_.meta.max_time_offset_s * 1e9);
   capture::UdpMetaInput::Sink sink;
   sink.nav = [this](const core::NavSample& s) { meta_->push_nav(s); };
   sink.attitude = [this](const core::AttitudeSample& s) { meta_->push_attitude(s); };
@@ -245,6 +286,7 @@ void Daemon::on_tracks(const pipeline::FrameSet& set, const tracking::TrackerOut
   }
   active_tracks_ = active;
   valid_tracks_ = valid;
+  note_attitude_source(set.frame_index, out.stats.attitude_source);
   if (out.stats.attitude_valid) {
     last_attitude_sigma_deg_ = out.stats.attitude_sigma_deg;
     last_attitude_aided_ = out.stats.attitude_aided ? 1 : 0;
@@ -260,6 +302,34 @@ void Daemon::build_pipeline() {
                                                                            stages(), clock_);
 }
 
+void Daemon::note_attitude_source(std::int64_t frame, tracking::AttitudeSource source) {
+  // IMU and IMU aided by the images are one kind here: north-east-down bearings.
+  const bool true_attitude = source != tracking::AttitudeSource::kImage &&
+                             source != tracking::AttitudeSource::kNone;
+  const int now = true_attitude ? static_cast<int>(tracking::AttitudeSource::kImu)
+                                : static_cast<int>(source);
+  const int before = last_attitude_source_.exchange(now);
+  if (before == now || (before < 0 && true_attitude)) return;
+  const std::string at = "frame " + std::to_string(frame) + ": ";
+  switch (source) {
+    case tracking::AttitudeSource::kImage:
+      rate_log_.warn("attitude-source",
+                     at + "no attitude (IMU/AHRS): tracking in the image-stabilised frame from the "
+                          "images' own rotation; azimuth and elevation are relative to the camera "
+                          "at the first such frame, not to north and the horizon");
+      break;
+    case tracking::AttitudeSource::kNone:
+      rate_log_.warn("attitude-source",
+                     at + "no attitude and no image rotation: detections cannot be tracked");
+      break;
+    default:
+      rate_log_.warn("attitude-source", at + "attitude back (" +
+                                            tracking::attitude_source_name(source) +
+                                            "): bearings in north-east-down again");
+      break;
+  }
+}
+
 ServiceStatus Daemon::service_status() const {
   ServiceStatus s;
   s.state = signals_.stop_requested() ? "stopping" : "running";
@@ -268,6 +338,12 @@ ServiceStatus Daemon::service_status() const {
   s.camera_connected = camera_ ? camera_->stats().connected : true;
   s.meta_fresh = last_meta_valid_.load();
   s.dtm_available = chain_->dtm() != nullptr;
+  // Tiles that failed to read answer as "no terrain": the horizon there is the ellipsoid's.
+  if (const auto& dtm = chain_->dtm(); dtm && dtm->cache_stats().read_errors > 0) {
+    s.dtm_available = false;
+    s.faults.push_back("DTM read errors (" + std::to_string(dtm->cache_stats().read_errors) +
+                       " tiles; ellipsoid horizon there): " + dtm->last_error());
+  }
   if (const int m = last_flare_method_.load(); m >= 0) {
     s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));
   }
@@ -283,18 +359,28 @@ ServiceStatus Daemon::service_status() const {
   }
   if (meta_input_) {
     const auto& mc = meta_input_->counters();
-    s.meta = MetaCounters{mc.datagrams.load(), mc.nav_samples.load(), mc.attitude_samples.load(),
-                          mc.parse_errors.load()};
+    s.meta = MetaCounters{mc.datagrams.load(),      mc.nav_samples.load(),
+                          mc.attitude_samples.load(), mc.parse_errors.load(),
+                          mc.rejected_future.load(),  mc.rejected_stale.load()};
   } else if (live_) {
     s.faults.push_back("no live meta input configured");
   }
   if (s.active_tracks >= 0 && !s.meta_fresh && pipeline_->report().completed > 0) {
     s.faults.push_back("meta missing or stale: image-only flare direction, no sky mask");
   }
-  if (!s.dtm_available) {
+  if (!chain_->dtm()) {
     s.faults.push_back(dtm_unreadable_ ? chain_->terrain_description()
                                        : "no DTM: ellipsoid horizon");
   }
+  if (const int a = last_attitude_source_.load(); a >= 0) {
+    const auto src = static_cast<tracking::AttitudeSource>(a);
+    if (src == tracking::AttitudeSource::kImage) {
+      s.faults.push_back("no attitude: tracking in the image-stabilised frame, not north-east-down");
+    } else if (src == tracking::AttitudeSource::kNone) {
+      s.faults.push_back("no attitude: detections cannot be tracked");
+    }
+  }
+  if (!status_error_.empty()) s.faults.push_back(status_error_);
   if (outputs_.write_errors() > 0) {
     s.faults.push_back("tracks output failed: " + outputs_.file_error() + " (" +
                        std::to_string(outputs_.lines_lost()) + " lines lost)");
@@ -313,6 +399,7 @@ void Daemon::start_status() {
         [this] { return status_json(pipeline_->report(), service_status()).dump(2); });
     if (auto p = server_->start(); !p) {
       spdlog::warn("{}; continuing without the status endpoint", p.error().message);
+      status_error_ = p.error().message;
       server_.reset();
     } else {
       spdlog::info("status on http://{}:{}/metrics and /status", cfg_.status.bind_address, *p);

@@ -69,6 +69,7 @@ class Daemon {
  private:
   Daemon(const DaemonOptions& options, SignalWatcher& signals);
   core::Status open_frames();
+  void warn_config_cameras_unused() const;
   core::Status open_chain();
   core::Status open_meta();
   core::Status open_outputs();
@@ -77,6 +78,8 @@ class Daemon {
   runtime::PipelineStages<pipeline::FrameSet> stages();
   void on_tracks(const pipeline::FrameSet& set, const tracking::TrackerOutput& out);
   void service_tick();  // SIGHUP reload, systemd watchdog
+  // Says once per change when the tracker's attitude source changes (none, image-only, IMU).
+  void note_attitude_source(std::int64_t frame, tracking::AttitudeSource source);
   ServiceStatus service_status() const;
 
   DaemonOptions opt_;
@@ -95,6 +98,7 @@ class Daemon {
   std::unique_ptr<capture::UdpMetaInput> meta_input_;
   TrackOutputs outputs_;
   std::unique_ptr<PreviewWriter> preview_;
+  std::string status_error_;  // why the status endpoint could not start (set before serving)
   runtime::PipelineConfig pipeline_config_;
   SystemdNotifier notifier_;
   LiveFeedCounters live_counters_;
@@ -107,6 +111,7 @@ class Daemon {
   std::atomic<int> last_flare_method_{-1};
   std::atomic<int> last_attitude_aided_{-1};  // -1: no frame with attitude yet
   std::atomic<double> last_attitude_sigma_deg_{0.0};
+  std::atomic<int> last_attitude_source_{-1};  // tracking::AttitudeSource; -1: no frame yet
   // Last: the pipeline's stages and the status server use everything above, so they are
   // destroyed (drained, stopped) first; ~Daemon stops them explicitly in that order too.
   std::unique_ptr<runtime::FramePipeline<pipeline::FrameSet>> pipeline_;

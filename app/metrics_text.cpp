@@ -101,6 +101,11 @@ std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatu
     header(o, "aotrack_meta_datagrams_total", "counter", "Live meta datagrams by outcome.");
     o << "aotrack_meta_datagrams_total{outcome=\"received\"} " << s.meta->datagrams << '\n'
       << "aotrack_meta_datagrams_total{outcome=\"rejected\"} " << s.meta->parse_errors << '\n';
+    header(o, "aotrack_meta_rejected_time_total", "counter",
+           "Of the rejected meta: samples stamped too far from their arrival.");
+    o << "aotrack_meta_rejected_time_total{reason=\"future\"} " << s.meta->rejected_future
+      << '\n'
+      << "aotrack_meta_rejected_time_total{reason=\"stale\"} " << s.meta->rejected_stale << '\n';
     header(o, "aotrack_meta_samples_total", "counter", "Live meta samples by kind.");
     o << "aotrack_meta_samples_total{kind=\"nav\"} " << s.meta->nav_samples << '\n'
       << "aotrack_meta_samples_total{kind=\"attitude\"} " << s.meta->attitude_samples << '\n';
@@ -143,7 +148,9 @@ nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus
     j["meta"] = {{"datagrams", s.meta->datagrams},
                  {"nav_samples", s.meta->nav_samples},
                  {"attitude_samples", s.meta->attitude_samples},
-                 {"rejected", s.meta->parse_errors}};
+                 {"rejected", s.meta->parse_errors},
+                 {"rejected_future", s.meta->rejected_future},
+                 {"rejected_stale", s.meta->rejected_stale}};
   }
   if (s.outputs) {
     j["outputs"] = {{"track_lines", s.outputs->lines},

@@ -17,6 +17,7 @@ struct CameraCounters {
 };
 struct MetaCounters {
   std::uint64_t datagrams = 0, nav_samples = 0, attitude_samples = 0, parse_errors = 0;
+  std::uint64_t rejected_future = 0, rejected_stale = 0;  // of parse_errors: sample time implausible
 };
 
 struct OutputCounters {

@@ -2,6 +2,9 @@
 
 #include <httplib.h>
 
+#include <cerrno>
+#include <cstring>
+
 namespace aotrack::app {
 
 StatusServer::StatusServer(StatusServerConfig config, std::function<std::string()> metrics,
@@ -9,6 +12,13 @@ StatusServer::StatusServer(StatusServerConfig config, std::function<std::string(
     : cfg_(std::move(config)), metrics_(std::move(metrics)), status_(std::move(status)) {}
 
 StatusServer::~StatusServer() { stop(); }
+
+namespace {
+constexpr std::size_t kWorkers = 32;
+std::string reason() {
+  return errno != 0 ? std::string(std::strerror(errno)) : std::string("address not available");
+}
+}  // namespace
 
 core::Result<int> StatusServer::start() {
   server_ = std::make_unique<httplib::Server>();
@@ -18,19 +28,32 @@ core::Result<int> StatusServer::start() {
     int yes = 1;
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
+  // Monitoring must answer while other clients idle: each connection has its own worker (a
+  // pool larger than any monitoring setup needs), a read may wait 1 s at most, a kept-alive
+  // connection serves a few requests and is closed after 1 s idle, and requests are small.
+  server_->new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
+  server_->set_read_timeout(1, 0);
+  server_->set_write_timeout(1, 0);
+  server_->set_keep_alive_max_count(4);
+  server_->set_keep_alive_timeout(1);
+  server_->set_payload_max_length(4096);
   server_->Get("/metrics", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(metrics_(), "text/plain; version=0.0.4; charset=utf-8");
   });
   server_->Get("/status", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(status_(), "application/json");
   });
+  // httplib returns no reason; errno still holds the failed bind()'s or listen()'s.
+  errno = 0;
   if (cfg_.port == 0) {
     port_ = server_->bind_to_any_port(cfg_.bind_address);
-    if (port_ < 0) return core::Error{"status server: cannot bind " + cfg_.bind_address};
+    if (port_ < 0) {
+      return core::Error{"status server: cannot bind " + cfg_.bind_address + ": " + reason()};
+    }
   } else {
     if (!server_->bind_to_port(cfg_.bind_address, cfg_.port)) {
       return core::Error{"status server: cannot bind " + cfg_.bind_address + ":" +
-                         std::to_string(cfg_.port)};
+                         std::to_string(cfg_.port) + ": " + reason()};
     }
     port_ = cfg_.port;
   }

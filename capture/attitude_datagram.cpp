@@ -22,6 +22,8 @@ bool number_in(const nlohmann::json& j, const char* key, double lo, double hi, d
 
 core::Result<core::AttitudeSample> parse_attitude_datagram(std::string_view datagram) {
   if (datagram.size() > 1024) return bad("longer than 1024 bytes");
+  // The JSON reader may stop at a NUL: what follows one would pass unread.
+  if (datagram.find('\0') != std::string_view::npos) return bad("contains a NUL byte");
   const nlohmann::json j = nlohmann::json::parse(datagram, nullptr, /*allow_exceptions=*/false);
   if (j.is_discarded()) return bad("not valid JSON");
   if (!j.is_object()) return bad("not a JSON object");

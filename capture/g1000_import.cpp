@@ -16,6 +16,7 @@
 #include "capture/log_import.h"
 #include "core/angles.h"
 #include "core/csv.h"
+#include "sequence/sequence_csv.h"
 
 namespace aotrack::capture {
 
@@ -156,6 +157,10 @@ Result<ImportedMeta> parse_g1000_csv(std::string text, std::string name) {
           }
         }
       }
+      if (const std::string bad = sequence::nav_sample_problem(s); !bad.empty()) {
+        reject(row->line, "position " + bad);
+        continue;
+      }
       m.nav.push_back(s);
     }
 
@@ -183,8 +188,13 @@ Result<ImportedMeta> parse_g1000_csv(std::string text, std::string name) {
           continue;
         }
         const double yaw_deg = core::wrap_180(*hdg + *mv);
-        m.attitude.push_back(
-            core::AttitudeSample::from_euler(*t, core::EulerZYX::from_deg(*roll, *pitch, yaw_deg)));
+        const auto a =
+            core::AttitudeSample::from_euler(*t, core::EulerZYX::from_deg(*roll, *pitch, yaw_deg));
+        if (const std::string bad = sequence::attitude_sample_problem(a); !bad.empty()) {
+          reject(row->line, bad);
+          continue;
+        }
+        m.attitude.push_back(a);
       }
     }
   }

@@ -153,12 +153,18 @@ core::Result<NmeaFix> parse_nmea(std::string_view s) {
     if (f[2] != "A" && f[2] != "V") return bad("RMC: bad status");
     int dd = 0, mm = 0, yy = 0;
     if (f[9].size() != 6 || !two_digits(f[9], 0, dd) || !two_digits(f[9], 2, mm) ||
-        !two_digits(f[9], 4, yy) || dd < 1 || dd > 31 || mm < 1 || mm > 12) {
+        !two_digits(f[9], 4, yy) || dd < 1 || mm < 1 || mm > 12) {
       return bad("RMC: bad date field");
     }
     // Two-digit years: 80..99 -> 19xx, else 20xx (GNSS receivers roll over the same way).
-    fix.date_days = core::days_from_civil(yy >= 80 ? 1900 + yy : 2000 + yy,
-                                          static_cast<unsigned>(mm), static_cast<unsigned>(dd));
+    const int year = yy >= 80 ? 1900 + yy : 2000 + yy;
+    const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+    static constexpr int kDays[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+    if (dd > kDays[mm - 1] + (mm == 2 && leap ? 1 : 0)) {
+      return bad("RMC: date " + std::string(f[9]) + " has no day " + std::to_string(dd) +
+                 " in month " + std::to_string(mm));
+    }
+    fix.date_days = core::days_from_civil(year, static_cast<unsigned>(mm), static_cast<unsigned>(dd));
     if (f[2] == "A") {
       if (!parse_angle(f[3], f[4], 2, 'N', 'S', 90.0, fix.lat_rad)) return bad("RMC: bad latitude");
       if (!parse_angle(f[5], f[6], 3, 'E', 'W', 180.0, fix.lon_rad)) {

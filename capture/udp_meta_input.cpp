@@ -8,12 +8,15 @@
 
 #include <array>
 #include <cerrno>
+#include <cmath>
+#include <iomanip>
 #include <cstring>
 #include <fcntl.h>
 #include <sstream>
 
 #include "capture/attitude_datagram.h"
 #include "capture/nmea.h"
+#include "core/time.h"
 
 namespace aotrack::capture {
 namespace {
@@ -51,6 +54,7 @@ std::string UdpMetaInputConfig::validate() const {
   if (attitude_port < -1 || attitude_port > 65535) {
     e << "attitude_port " << attitude_port << " outside -1..65535; ";
   }
+  if (max_time_offset_ns <= 0) e << "max_time_offset_ns must be positive; ";
   std::string s = e.str();
   if (s.size() >= 2) s.resize(s.size() - 2);
   return s;
@@ -115,6 +119,22 @@ void UdpMetaInput::receive_loop(int fd, bool nmea_socket) {
   }
 }
 
+template <class Fail>
+bool UdpMetaInput::plausible_time(const char* what, core::UtcNs sample, core::UtcNs received,
+                                  Fail&& fail) {
+  const std::int64_t ahead = sample - received;
+  if (ahead <= cfg_.max_time_offset_ns && -ahead <= cfg_.max_time_offset_ns) return true;
+  std::ostringstream m;
+  m << what << " sample stamped " << core::format_utc(sample) << ", " << std::fixed
+    << std::setprecision(1) << std::abs(static_cast<double>(ahead)) * 1e-9 << " s "
+    << (ahead > 0 ? "ahead of" : "behind") << " its arrival (limit "
+    << static_cast<double>(cfg_.max_time_offset_ns) * 1e-9 << " s): rejected";
+  (ahead > 0 ? counters_.rejected_future : counters_.rejected_stale)
+      .fetch_add(1, std::memory_order_relaxed);
+  fail(m.str());
+  return false;
+}
+
 void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
                                    core::UtcNs received) {
   counters_.datagrams.fetch_add(1, std::memory_order_relaxed);
@@ -127,6 +147,7 @@ void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
   if (looks_json) {
     auto a = parse_attitude_datagram(data);
     if (!a) return fail(a.error().message);
+    if (!plausible_time("attitude", a->utc_ns, received, fail)) return;
     counters_.attitude_samples.fetch_add(1, std::memory_order_relaxed);
     counters_.last_latency_ns.store(received - a->utc_ns, std::memory_order_relaxed);
     if (sink_.attitude) sink_.attitude(*a);
@@ -160,9 +181,14 @@ void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
       continue;
     }
     const core::UtcNs t = resolve_time_of_day(fix->time_of_day_ns, received);
+    if (!plausible_time("GGA", t, received, fail)) continue;
+    if (fix->gga_quality.value_or(0) == 0 || !fix->position_valid) {
+      fail("GGA without a fix (quality 0): no position");
+      continue;
+    }
     auto nav = nav_sample_from_gga(*fix, t);
     if (!nav) {
-      counters_.ignored_sentences.fetch_add(1, std::memory_order_relaxed);
+      fail("GGA without an altitude: no position");
       continue;
     }
     counters_.nav_samples.fetch_add(1, std::memory_order_relaxed);

@@ -30,6 +30,10 @@ struct UdpMetaInputConfig {
   // socket that accepts both kinds (JSON attitude datagrams start with '{').
   int nmea_port = -1;
   int attitude_port = -1;
+  // A sample whose time is further than this from its receive time, ahead (a clock ahead, a
+  // wrong date) or behind (a stalled feed, a replayed log), is rejected and counted: one such
+  // sample would otherwise open a gap in the meta feed that hides the good ones after it.
+  std::int64_t max_time_offset_ns = 3'000'000'000;
   // Altitude of NMEA fixes: ellipsoidal when the GGA sentence gives the geoid separation.
   std::string validate() const;
 };
@@ -38,7 +42,9 @@ struct UdpMetaCounters {
   std::atomic<std::uint64_t> datagrams{0};
   std::atomic<std::uint64_t> nav_samples{0};
   std::atomic<std::uint64_t> attitude_samples{0};
-  std::atomic<std::uint64_t> parse_errors{0};
+  std::atomic<std::uint64_t> parse_errors{0};       // every rejected datagram or sentence
+  std::atomic<std::uint64_t> rejected_future{0};    // of those: stamped too far ahead
+  std::atomic<std::uint64_t> rejected_stale{0};     // of those: stamped too far behind
   std::atomic<std::uint64_t> ignored_sentences{0};  // well-formed but unused (GSV, invalid fix)
   std::atomic<std::int64_t> last_latency_ns{0};     // receive time - sample time
   std::atomic<std::int64_t> last_receive_utc{0};
@@ -72,6 +78,9 @@ class UdpMetaInput {
 
  private:
   void receive_loop(int fd, bool nmea_socket);
+  // False (counted, reported through `fail`) when `sample` is too far from `received`.
+  template <class Fail>
+  bool plausible_time(const char* what, core::UtcNs sample, core::UtcNs received, Fail&& fail);
 
   UdpMetaInputConfig cfg_;
   Sink sink_;

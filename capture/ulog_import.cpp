@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "capture/log_import.h"
+#include "sequence/sequence_csv.h"
 
 namespace aotrack::capture {
 
@@ -104,7 +105,8 @@ Result<ImportedMeta> import_ulog(const UlogFile& log) {
         std::isfinite(*vd)) {
       s.vel_ned_mps = Eigen::Vector3d(*vn, *ve, *vd);
     }
-    if (!m.nav.empty() && s.utc_ns <= m.nav.back().utc_ns) {
+    if ((!m.nav.empty() && s.utc_ns <= m.nav.back().utc_ns) ||
+        !sequence::nav_sample_problem(s).empty()) {
       ++m.rows_rejected;
       continue;
     }

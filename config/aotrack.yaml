@@ -42,6 +42,7 @@ meta:
   # nmea_udp_port: 10110    # NMEA 0183 GGA/RMC datagrams
   # attitude_udp_port: 10111  # JSON attitude datagrams (capture/attitude_datagram.h)
   max_age_s: 1.0            # older meta is stale -> image-only flare direction (read at start)
+  max_time_offset_s: 3.0    # a sample stamped further from its arrival is rejected (clock fault)
 
 # dtm: ../../shared/data/dem/switzerland_elev_1km_robinson.tif
 lens_flare_filter: true     # tunable

@@ -160,9 +160,10 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     AOTRACK_TRY(nmea, m.opt_integer("nmea_udp_port", 1, 65535));
     AOTRACK_TRY(att, m.opt_integer("attitude_udp_port", 1, 65535));
     AOTRACK_TRY(age, m.opt_number("max_age_s", 0.01, 60));
+    AOTRACK_TRY(offset, m.opt_number("max_time_offset_s", 0.01, 86400));
     AOTRACK_CHECK(m.finish());
     if (bind) {
-      if (const std::string e = check_ip_literal(*bind); !e.empty()) {
+      if (const std::string e = check_ipv4_literal(*bind); !e.empty()) {
         return m.error("bind_address", e);
       }
       c.meta.bind_address = *bind;
@@ -170,6 +171,7 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     if (nmea) c.meta.nmea_port = static_cast<int>(*nmea);
     if (att) c.meta.attitude_port = static_cast<int>(*att);
     if (age) c.meta.max_age_s = *age;
+    if (offset) c.meta.max_time_offset_s = *offset;
   }
 
   AOTRACK_TRY(dtm, root.opt_text("dtm"));
@@ -285,7 +287,8 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
     << YAML::Key << "bind_address" << YAML::Value << c.meta.bind_address                //
     << YAML::Key << "nmea_udp_port" << YAML::Value << c.meta.nmea_port                  //
     << YAML::Key << "attitude_udp_port" << YAML::Value << c.meta.attitude_port          //
-    << YAML::Key << "max_age_s" << YAML::Value << c.meta.max_age_s << YAML::EndMap;
+    << YAML::Key << "max_age_s" << YAML::Value << c.meta.max_age_s                    //
+    << YAML::Key << "max_time_offset_s" << YAML::Value << c.meta.max_time_offset_s << YAML::EndMap;
   e << YAML::Key << "dtm" << YAML::Value << (c.dtm ? c.dtm->string() : std::string("none"));
   e << YAML::Key << "lens_flare_filter" << YAML::Value << c.lens_flare_filter;
   e << YAML::Key << "differencing" << YAML::Value << c.differencing;

@@ -59,6 +59,8 @@ struct MetaInputConfig {
   int nmea_port = -1;      // -1: off
   int attitude_port = -1;  // -1: off
   double max_age_s = 1.0;  // older meta is stale -> image-only flare direction (read at start)
+  // A sample stamped further than this from its arrival (ahead or behind) is rejected.
+  double max_time_offset_s = 3.0;
 };
 
 struct OutputConfig {

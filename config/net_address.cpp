@@ -14,6 +14,12 @@ std::string check_ip_literal(const std::string& text) {
   return "'" + text + "' is not an IPv4 or IPv6 address";
 }
 
+std::string check_ipv4_literal(const std::string& text) {
+  unsigned char buf[4];
+  if (::inet_pton(AF_INET, text.c_str(), buf) == 1) return {};
+  return "'" + text + "' is not an IPv4 address";
+}
+
 core::Result<HostPort> parse_host_port(const std::string& text) {
   const std::size_t colon = text.rfind(':');
   if (colon == std::string::npos || colon == 0 || colon + 1 == text.size()) {

@@ -11,6 +11,8 @@ namespace aotrack::config {
 
 // Empty when `text` is an IPv4 (dotted quad) or IPv6 literal; else what is wrong.
 std::string check_ip_literal(const std::string& text);
+// Empty when `text` is an IPv4 literal (the live meta inputs bind IPv4 only).
+std::string check_ipv4_literal(const std::string& text);
 
 struct HostPort {
   std::string host;  // without brackets

@@ -3,6 +3,8 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "core/csv.h"
@@ -32,9 +34,45 @@ Error yaml_error(const std::string& file, const YAML::Node& node, const std::str
   return Error{s};
 }
 
+namespace {
+
+// yaml-cpp keeps both entries of a repeated key and answers lookups with the first, so a second
+// `dtm:` further down a file would be ignored in silence: an error naming both lines instead.
+std::optional<Error> find_duplicate_key(const YAML::Node& node, const std::string& name,
+                                        const std::string& path, int depth) {
+  if (depth > 64) return std::nullopt;  // deeper nesting is not ours to check
+  if (node.IsSequence()) {
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      if (auto e = find_duplicate_key(node[i], name, path + "[" + std::to_string(i) + "]",
+                                      depth + 1)) {
+        return e;
+      }
+    }
+  } else if (node.IsMap()) {
+    std::map<std::string, int> first_line;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar()) continue;
+      const std::string key = kv.first.Scalar();
+      const std::string dotted = path.empty() ? key : path + "." + key;
+      const int line = yaml_line(kv.first);
+      const auto [it, fresh] = first_line.emplace(key, line);
+      if (!fresh) {
+        return yaml_error(name, kv.first, dotted,
+                          "duplicate key (first at line " + std::to_string(it->second) + ")");
+      }
+      if (auto e = find_duplicate_key(kv.second, name, dotted, depth + 1)) return e;
+    }
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 Result<YAML::Node> parse_yaml_text(const std::string& text, const std::string& name) {
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    if (auto e = find_duplicate_key(root, name, "", 0)) return *e;
+    return root;
   } catch (const YAML::Exception& e) {
     std::string s = name;
     if (e.mark.line >= 0) s += ":" + std::to_string(e.mark.line + 1);

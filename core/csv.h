@@ -41,7 +41,10 @@ class CsvReader {
   bool at_end();
 
  private:
-  CsvReader(std::string text, std::string name) : text_(std::move(text)), name_(std::move(name)) {}
+  // A UTF-8 byte order mark at the start (spreadsheet exports write one) is skipped.
+  CsvReader(std::string text, std::string name) : text_(std::move(text)), name_(std::move(name)) {
+    if (text_.rfind("\xEF\xBB\xBF", 0) == 0) pos_ = 3;
+  }
   std::string text_;
   std::string name_;
   std::size_t pos_ = 0;

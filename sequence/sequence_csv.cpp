@@ -8,6 +8,7 @@
 #include <iterator>
 #include <limits>
 #include <set>
+#include <sstream>
 
 #include "core/angles.h"
 #include "core/csv.h"
@@ -108,6 +109,8 @@ class RowView {
 
 constexpr double kMaxSpeedMps = 1.0e4;
 constexpr double kMaxRateDps = 1.0e5;
+constexpr double kMinAltM = -2000.0;
+constexpr double kMaxAltM = 1.0e6;
 constexpr std::int64_t kMaxIndex = std::int64_t{1} << 50;
 constexpr std::int64_t kI64Min = std::numeric_limits<std::int64_t>::min();
 constexpr std::int64_t kI64Max = std::numeric_limits<std::int64_t>::max();
@@ -252,12 +255,40 @@ core::Result<core::FrameTimestamp> timestamp_row(const RowView& v) {
   return t;
 }
 
+}  // namespace
+
+std::string nav_sample_problem(const core::NavSample& s) {
+  std::ostringstream e;
+  const double lat = core::rad2deg(s.position.lat_rad), lon = core::rad2deg(s.position.lon_rad);
+  if (!(std::abs(lat) <= 90.0)) e << "lat_deg " << lat << " outside [-90, 90]";
+  else if (!(std::abs(lon) <= 180.0)) e << "lon_deg " << lon << " outside [-180, 180]";
+  else if (!(s.position.alt_m >= kMinAltM && s.position.alt_m <= kMaxAltM)) {
+    e << "alt_m " << s.position.alt_m << " outside [" << kMinAltM << ", " << kMaxAltM << "]";
+  } else if (s.vel_ned_mps && !(s.vel_ned_mps->cwiseAbs().maxCoeff() <= kMaxSpeedMps)) {
+    e << "velocity component beyond " << kMaxSpeedMps << " m/s";
+  }
+  return e.str();
+}
+
+std::string attitude_sample_problem(const core::AttitudeSample& s) {
+  std::ostringstream e;
+  if (!s.q_BN.coeffs().allFinite() || s.q_BN.norm() < 1e-6) {
+    e << "attitude is not a finite rotation";
+  } else if (s.body_rates_rps &&
+             !(core::rad2deg(s.body_rates_rps->cwiseAbs().maxCoeff()) <= kMaxRateDps)) {
+    e << "body rate beyond " << kMaxRateDps << " deg/s";
+  }
+  return e.str();
+}
+
+namespace {
+
 core::Result<core::NavSample> nav_row(const RowView& v) {
   core::NavSample s;
   AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
   AOTRACK_TRY(lat, v.num("lat_deg", -90.0, 90.0));
   AOTRACK_TRY(lon, v.num("lon_deg", -180.0, 180.0));
-  AOTRACK_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
+  AOTRACK_TRY(alt, v.num("alt_m", kMinAltM, kMaxAltM));
   AOTRACK_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
   AOTRACK_TRY(fix, v.opt_i64("fix", 0, 255));
   s.utc_ns = utc;
@@ -284,7 +315,7 @@ core::Result<OwnshipTruthRow> ownship_row(const RowView& v) {
   AOTRACK_TRY(utc, v.i64("utc_ns", kI64Min, kI64Max));
   AOTRACK_TRY(lat, v.num("lat_deg", -90.0, 90.0));
   AOTRACK_TRY(lon, v.num("lon_deg", -180.0, 180.0));
-  AOTRACK_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
+  AOTRACK_TRY(alt, v.num("alt_m", kMinAltM, kMaxAltM));
   AOTRACK_TRY(roll, v.num("roll_deg", -180.0, 180.0));
   AOTRACK_TRY(pitch, v.num("pitch_deg", -90.0, 90.0));
   AOTRACK_TRY(yaw, v.num("yaw_deg", -1.0e6, 1.0e6));
@@ -302,7 +333,7 @@ core::Result<IntruderTruthRow> intruder_row(const RowView& v) {
   AOTRACK_TRY(id, v.text("id"));
   AOTRACK_TRY(lat, v.num("lat_deg", -90.0, 90.0));
   AOTRACK_TRY(lon, v.num("lon_deg", -180.0, 180.0));
-  AOTRACK_TRY(alt, v.num("alt_m", -2000.0, 1.0e6));
+  AOTRACK_TRY(alt, v.num("alt_m", kMinAltM, kMaxAltM));
   AOTRACK_TRY(span, v.num("wingspan_m", 0.0, 1000.0));
   AOTRACK_TRY(vel, v.opt_vec3({"vn_mps", "ve_mps", "vd_mps"}, kMaxSpeedMps));
   r.utc_ns = utc;

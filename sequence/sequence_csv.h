@@ -31,6 +31,12 @@ struct CsvTable {
   core::Diagnostics warnings;
 };
 
+// Empty when a sample lies within the ranges the nav.csv / attitude.csv readers accept; else
+// which value is out of range. Importers check with these so that they never write a file their
+// own reader rejects.
+std::string nav_sample_problem(const core::NavSample& s);
+std::string attitude_sample_problem(const core::AttitudeSample& s);
+
 // From files. Errors and warnings name the file as given.
 core::Result<CsvTable<core::FrameTimestamp>> read_timestamps_csv(const std::filesystem::path& file);
 core::Result<CsvTable<core::NavSample>> read_nav_csv(const std::filesystem::path& file);

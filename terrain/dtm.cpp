@@ -360,16 +360,35 @@ core::Result<std::unique_ptr<Source>> open_source(const std::string& path,
     return core::Error{"DTM " + path + ": cannot determine its post spacing"};
   }
 
-  // Exact maximum for rasters small enough to scan at open; a physical bound otherwise.
+  // Exact maximum for rasters small enough to scan at open; a physical bound otherwise. Either
+  // way every post (small rasters) or the last row (large ones) is read once here, so that a
+  // truncated or corrupt file fails to open instead of answering every later query with a read
+  // error behind a healthy-looking DTM.
   double max_h = 9000.0;
   if (static_cast<double>(src->width) * src->height <= 64e6) {
     double mm[2] = {0, 0};
-    if (GDALComputeRasterMinMax(src->band, FALSE, mm) == CE_None && std::isfinite(mm[0]) &&
-        std::isfinite(mm[1])) {
+    detail::GdalErrorCapture scan;
+    const CPLErr err = GDALComputeRasterMinMax(src->band, FALSE, mm);
+    src->band->FlushCache(false);
+    // A raster of nodata only (an ocean tile) was read in full: not an error.
+    const bool all_nodata = scan.messages().find("no valid pixels") != std::string::npos;
+    if (err != CE_None && !all_nodata) {
+      return core::Error{"DTM " + path + ": cannot read its posts (truncated or corrupt file?)" +
+                         scan.suffix()};
+    }
+    if (std::isfinite(mm[0]) && std::isfinite(mm[1])) {
       max_h = std::max(mm[0] * src->scale + src->offset, mm[1] * src->scale + src->offset) *
               src->unit_factor;
     }
+  } else {
+    std::vector<float> row(static_cast<std::size_t>(src->width));
+    const CPLErr err = src->band->RasterIO(GF_Read, 0, src->height - 1, src->width, 1, row.data(),
+                                           src->width, 1, GDT_Float32, 0, 0);
     src->band->FlushCache(false);
+    if (err != CE_None) {
+      return core::Error{"DTM " + path + ": cannot read its last row of posts (truncated or " +
+                         "corrupt file?)" + errors.suffix()};
+    }
   }
   DtmSourceInfo& info = src->info;
   info.max_height_m = max_h;

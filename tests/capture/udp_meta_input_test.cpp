@@ -102,7 +102,7 @@ TEST(UdpMetaInput, ReceivesNmeaAndAttitudeOnLoopback) {
 }
 
 TEST(UdpMetaInput, SharedPortAcceptsBothKinds) {
-  core::ManualClock clock(0);
+  core::ManualClock clock(1'661'438'700'000'000'000);  // 2022-08-25T14:45:00Z
   Collected c;
   // Find a free port by binding an ephemeral one first.
   UdpMetaInputConfig probe_cfg;
@@ -118,7 +118,7 @@ TEST(UdpMetaInput, SharedPortAcceptsBothKinds) {
   auto started = in.start();
   ASSERT_TRUE(started) << started.error().message;
   send_udp(port, R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})");
-  send_udp(port, nmea("GPGGA,000000.00,4657.000,N,00727.000,E,1,12,0.8,500.0,M,,M,,"));
+  send_udp(port, nmea("GPGGA,144500.00,4657.000,N,00727.000,E,1,12,0.8,500.0,M,,M,,"));
   ASSERT_TRUE(c.wait_for(1, 1, 0));
 }
 
@@ -141,7 +141,7 @@ TEST(UdpMetaInput, EveryDatagramIsCounted) {
   sink.nav = [&](const core::NavSample&) { ++samples; };
   sink.attitude = [&](const core::AttitudeSample&) { ++samples; };
   UdpMetaInput in(UdpMetaInputConfig{}, sink, clock);
-  const std::string good_gga = nmea("GPGGA,145500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
+  const std::string good_gga = nmea("GPGGA,144500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
   const std::string cases[] = {"", "\r\n\r\n", "   ", "{", "{\"type\":\"attitude\"}",
                                "$GPGGA,garbage*00", nmea("GPGSV,1,1,00"), good_gga};
   for (const std::string& d : cases) {
