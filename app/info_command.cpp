@@ -3,9 +3,27 @@
 #include <memory>
 
 #include "app/command.h"
+#include "sequence/sequence.h"
 #include "sequence/sequence_check.h"
+#include "terrain/dtm.h"
 
 namespace aotrack::app {
+namespace {
+
+// The sequence's DTM must open as a raster the terrain module reads in full (a text file, a
+// truncated GeoTIFF: errors here rather than a silently flat horizon at run time).
+void check_dtm(sequence::SequenceCheck& c) {
+  if (!c.description || c.description->dtm.empty()) return;
+  const std::filesystem::path p = sequence::resolve_path(c.dir, c.description->dtm);
+  std::error_code ec;
+  if (!std::filesystem::exists(p, ec)) return;  // reported as missing by check_sequence
+  if (auto dtm = terrain::Dtm::open(p.string()); !dtm) {
+    c.problems.push_back(
+        {core::Severity::kError, (c.dir / "sequence.yaml").string(), 0, dtm.error().message});
+  }
+}
+
+}  // namespace
 
 CommandAction add_info_command(CLI::App& app) {
   auto* cmd = app.add_subcommand(
@@ -24,7 +42,8 @@ CommandAction add_info_command(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   return [dir, opt]() {
-    const sequence::SequenceCheck c = sequence::check_sequence(*dir, *opt);
+    sequence::SequenceCheck c = sequence::check_sequence(*dir, *opt);
+    check_dtm(c);
     std::cout << sequence::format_sequence_check(c);
     // Exit 1 when the sequence has errors, so scripts can gate on it.
     return c.error_count() > 0 ? kExitFailure : kExitOk;

@@ -58,6 +58,13 @@ TEST(AttitudeDatagram, RejectsBadInputNamingTheField) {
     EXPECT_NE(r.error().message.find(c.names), std::string::npos) << r.error().message;
   }
   EXPECT_FALSE(parse_attitude_datagram(std::string(2000, ' ')));
+  // A valid object followed by a NUL and garbage: the whole datagram is the message.
+  const std::string good =
+      R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})";
+  ASSERT_TRUE(parse_attitude_datagram(good));
+  auto nul = parse_attitude_datagram(good + std::string("\0garbage", 8));
+  ASSERT_FALSE(nul);
+  EXPECT_NE(nul.error().message.find("NUL"), std::string::npos) << nul.error().message;
 }
 
 TEST(AttitudeDatagram, RandomBytesNeverCrash) {

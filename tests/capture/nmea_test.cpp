@@ -52,6 +52,17 @@ TEST(Nmea, ParsesRmcWithDateAndSouthWest) {
   EXPECT_EQ(r->time_of_day_ns, 86399 * core::kNsPerSecond + 500'000'000);
 }
 
+TEST(Nmea, RmcWithADayTheMonthDoesNotHaveIsRejected) {
+  for (const char* date : {"310222", "300222", "310422", "290221"}) {
+    auto r = parse_nmea(with_checksum(std::string("GNRMC,120000.00,A,3351.500,S,15112.250,W,1,2,") +
+                                      date + ",,,A"));
+    ASSERT_FALSE(r) << date;
+    EXPECT_NE(r.error().message.find("has no day"), std::string::npos) << r.error().message;
+  }
+  // 29 February of a leap year is a date.
+  EXPECT_TRUE(parse_nmea(with_checksum("GNRMC,120000.00,A,3351.500,S,15112.250,W,1,2,290224,,,A")));
+}
+
 TEST(Nmea, InvalidFixIsParsedButNotAPosition) {
   auto r = parse_nmea(with_checksum("GPGGA,000001,,,,,0,00,,,M,,M,,"));
   ASSERT_TRUE(r) << r.error().message;

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/angles.h"
+#include "core/meta_feed.h"
 
 namespace aotrack::capture {
 namespace {
@@ -154,6 +155,67 @@ TEST(UdpMetaInput, EveryDatagramIsCounted) {
   }
   EXPECT_EQ(samples, 1);
   EXPECT_EQ(in.counters().datagrams, 8u);
+}
+
+// One sample stamped far from its arrival (a clock ahead, a wrong date, a replayed log) is
+// rejected with its reason and counted; the good samples after it reach the meta feed, which
+// stays valid at the frames' times.
+TEST(UdpMetaInput, SamplesStampedFarFromTheirArrivalAreRejectedAndHideNothing) {
+  core::ManualClock clock(1'661'438'700'000'000'000);  // 2022-08-25T14:45:00Z
+  core::MetaFeedOptions mopt;
+  mopt.edge_tolerance_ns = 1'000'000'000;
+  core::MetaFeed feed(mopt);
+  std::vector<std::string> errors;
+  UdpMetaInput::Sink sink;
+  sink.nav = [&](const core::NavSample& s) { feed.push_nav(s); };
+  sink.attitude = [&](const core::AttitudeSample& s) { feed.push_attitude(s); };
+  sink.error = [&](const std::string& e) { errors.push_back(e); };
+  UdpMetaInput in(UdpMetaInputConfig{}, sink, clock);
+  auto attitude = [](std::int64_t utc_ns) {
+    return R"({"type":"attitude","utc_ns":)" + std::to_string(utc_ns) +
+           R"(,"roll_deg":0,"pitch_deg":2,"yaw_deg":90})";
+  };
+  const std::int64_t t0 = clock.now();
+  in.handle_datagram(attitude(t0 + 10'000'000'000), false, clock.now());       // +10 s
+  in.handle_datagram(attitude(4'070'908'800'000'000'000), false, clock.now());  // 2099
+  in.handle_datagram(attitude(t0 - 3'600'000'000'000), false, clock.now());     // an hour old
+  in.handle_datagram(nmea("GPGGA,154500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), true,
+                     clock.now());  // time of day an hour ahead
+  EXPECT_EQ(in.counters().rejected_future.load(), 3u);
+  EXPECT_EQ(in.counters().rejected_stale.load(), 1u);
+  EXPECT_EQ(in.counters().parse_errors.load(), 4u);
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_NE(errors[0].find("10.0 s ahead of its arrival"), std::string::npos) << errors[0];
+  EXPECT_NE(errors[2].find("behind its arrival"), std::string::npos) << errors[2];
+  // Then a second of good samples at 50 Hz (attitude) and 5 Hz (GGA).
+  for (int i = 0; i <= 50; ++i) {
+    clock.set(t0 + i * 20'000'000);
+    in.handle_datagram(attitude(clock.now()), false, clock.now());
+    if (i % 10 == 0) {
+      char gga[96];
+      std::snprintf(gga, sizeof gga, "GPGGA,1445%02d.%02d,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,",
+                    i / 50, (i % 50) * 2);
+      in.handle_datagram(nmea(gga), true, clock.now());
+    }
+  }
+  EXPECT_EQ(in.counters().attitude_samples.load(), 51u);
+  EXPECT_EQ(in.counters().nav_samples.load(), 6u);
+  const core::FrameMeta m = feed.at(t0 + 950'000'000);
+  EXPECT_TRUE(m.valid()) << core::meta_flags_to_string(m.flags);
+}
+
+TEST(UdpMetaInput, GgaWithoutAFixIsCountedAsRejected) {
+  core::ManualClock clock(1'661'438'700'000'000'000);
+  std::vector<std::string> errors;
+  UdpMetaInput::Sink sink;
+  sink.error = [&](const std::string& e) { errors.push_back(e); };
+  UdpMetaInput in(UdpMetaInputConfig{}, sink, clock);
+  in.handle_datagram(nmea("GPGGA,144500,4807.038,N,01131.000,E,0,00,99.9,545.4,M,46.9,M,,"), true,
+                     clock.now());
+  EXPECT_EQ(in.counters().parse_errors.load(), 1u);
+  EXPECT_EQ(in.counters().nav_samples.load(), 0u);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors[0].find("without a fix"), std::string::npos) << errors[0];
 }
 
 }  // namespace

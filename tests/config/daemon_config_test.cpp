@@ -53,6 +53,15 @@ TEST(DaemonConfig, ErrorsNameFileLineKeyAndRange) {
       {with_camera("camera_source:\n  buffers: 1\n"), "camera_source.buffers"},
       {with_camera("camera_source:\n  packet_size: 100\n"), "576"},
       {with_camera("camera_source:\n  exposure: 100\n"), "exposure"},
+      {with_camera("outputs:\n  tracks_udp: 127.0.0.1:99999\n"), "port 99999"},
+      {with_camera("outputs:\n  tracks_udp: 127.0.0.1:0\n"), "outside 1..65535"},
+      {with_camera("outputs:\n  tracks_udp: 999.1.1.1:5005\n"), "'999.1.1.1' in"},
+      {with_camera("outputs:\n  tracks_udp: ::1:5005\n"), "needs brackets"},
+      {with_camera("meta:\n  bind_address: 999.1.1.1\n"), "meta.bind_address"},
+      {with_camera("meta:\n  bind_address: ::1\n"), "not an IPv4 address"},
+      {with_camera("status:\n  bind_address: localhost\n"), "status.bind_address"},
+      {with_camera("meta:\n  max_time_offset_s: 0\n"), "meta.max_time_offset_s"},
+      {with_camera("log_level: info\nlog_level: debug\n"), "duplicate key (first at line"},
   };
   for (const Case& c : cases) {
     auto r = parse_daemon_config(c.yaml, "cfg.yaml", kConfigDir);
@@ -60,6 +69,17 @@ TEST(DaemonConfig, ErrorsNameFileLineKeyAndRange) {
     EXPECT_NE(r.error().message.find(c.must_contain), std::string::npos)
         << c.yaml << "\n-> " << r.error().message;
   }
+}
+
+TEST(DaemonConfig, AddressesThatAreValid) {
+  for (const char* udp : {"127.0.0.1:5005", "\"[::1]:5005\"", "ground-station.local:65535"}) {
+    auto r = parse_daemon_config(with_camera(std::string("outputs:\n  tracks_udp: ") + udp + "\n"),
+                                 "cfg.yaml", kConfigDir);
+    EXPECT_TRUE(r) << udp << ": " << r.error().message;
+  }
+  auto r = parse_daemon_config(with_camera("status:\n  bind_address: \"::1\"\n"), "cfg.yaml",
+                               kConfigDir);
+  EXPECT_TRUE(r) << r.error().message;
 }
 
 TEST(DaemonConfig, LiveCameraSettings) {

@@ -8,6 +8,17 @@
 namespace aotrack::core {
 namespace {
 
+TEST(CsvReader, SkipsAUtf8ByteOrderMark) {
+  auto r = CsvReader::from_string("\xEF\xBB\xBFutc_ns,lat_deg\n1,2\n", "bom.csv");
+  auto h = r.next();
+  ASSERT_TRUE(h);
+  EXPECT_EQ(h->line, 1);
+  EXPECT_EQ(h->fields, (std::vector<std::string>{"utc_ns", "lat_deg"}));
+  auto row = r.next();
+  ASSERT_TRUE(row);
+  EXPECT_EQ(row->line, 2);
+}
+
 TEST(CsvReader, SkipsCommentsAndBlankLinesKeepingLineNumbers) {
   auto r = CsvReader::from_string("# comment\n\n  a , b,c\r\n1,\"x,y\",  3 \n   # another\n4,5,6",
                                   "t.csv");

@@ -7,3 +7,8 @@ add_dependencies(integration_live_camera_test aotrack)
 aotrack_add_test(integration_detection_rate_test SOURCES detection_rate_test.cpp
                  LIBS nlohmann_json::nlohmann_json)
 add_dependencies(integration_detection_rate_test aotrack)
+find_package(GDAL REQUIRED)
+find_package(ZLIB REQUIRED)
+aotrack_add_test(integration_faults_test SOURCES faults_test.cpp
+                 LIBS nlohmann_json::nlohmann_json opencv_imgcodecs GDAL::GDAL ZLIB::ZLIB)
+add_dependencies(integration_faults_test aotrack)

@@ -5,6 +5,8 @@
 #include <atomic>
 #include <condition_variable>
 #include <mutex>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace aotrack::runtime {
@@ -226,6 +228,56 @@ TEST(FramePipeline, DecodeFailureReachesTheSinkAsFailed) {
   EXPECT_EQ(rec.sink_fates[1], FrameFate::kFailed);
   EXPECT_EQ(p.report().failed, 1u);
   EXPECT_EQ(rec.track_order, (std::vector<std::uint64_t>{0, 2}));
+}
+
+// A stage that throws (as OpenCV does on an input it cannot take) fails that frame only: it is
+// counted as failed and as the stage's error, the sink sees why, and the next frames run. Both
+// modes, and each kind of stage: serial (flare), concurrent (a detector), parallel (fusion).
+TEST(FramePipeline, AStageExceptionFailsTheFrameNotTheProcess) {
+  for (const bool sequential : {true, false}) {
+    for (const Stage thrower : {Stage::kFlare, Stage::kMorph, Stage::kFusion}) {
+      core::ManualClock clock(0);
+      Recorder rec;
+      std::vector<std::string> failures;
+      PipelineStages<Payload> st = make_stages(rec);
+      auto maybe_throw = [thrower](Stage s, const Frame& f) {
+        if (s == thrower && f.data.value == 7) throw std::runtime_error("inv_scale_x > 0");
+      };
+      st.flare = [&rec, maybe_throw](Frame& f) {
+        maybe_throw(Stage::kFlare, f);
+        rec.flare_order.push_back(f.ticket.source_index);
+      };
+      st.detect_morph = [maybe_throw](Frame& f) {
+        maybe_throw(Stage::kMorph, f);
+        f.data.morph_ran = true;
+      };
+      st.fuse = [maybe_throw](Frame& f) {
+        maybe_throw(Stage::kFusion, f);
+        f.data.fused = f.data.morph_ran;
+      };
+      st.sink = [&rec, &failures](const Frame& f) {
+        std::lock_guard<std::mutex> l(rec.m);
+        rec.sink_fates.push_back(f.ticket.fate);
+        failures.push_back(f.ticket.failure);
+      };
+      PipelineConfig cfg;
+      cfg.sequential = sequential;
+      {
+        FramePipeline<Payload> p(cfg, st, clock);
+        for (int i = 0; i < 3; ++i) p.submit({i == 1 ? 7 : 0}, 0, static_cast<std::uint64_t>(i));
+        p.drain();
+        const PipelineReport r = p.report();
+        SCOPED_TRACE(std::string(stage_name(thrower)) + (sequential ? " sequential" : " threaded"));
+        EXPECT_EQ(r.failed, 1u);
+        EXPECT_EQ(r.completed, 2u);
+        EXPECT_EQ(r.stages[static_cast<int>(thrower)].errors, 1u);
+        ASSERT_EQ(rec.sink_fates.size(), 3u);
+        EXPECT_EQ(rec.sink_fates[1], FrameFate::kFailed);
+        EXPECT_EQ(failures[1], std::string(stage_name(thrower)) + ": inv_scale_x > 0");
+        EXPECT_EQ(rec.track_order, (std::vector<std::uint64_t>{0, 2}));
+      }
+    }
+  }
 }
 
 // Holds the decode stage until released, so the input queue fills deterministically.

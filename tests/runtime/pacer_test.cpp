@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <thread>
+
 namespace aotrack::runtime {
 namespace {
 
@@ -39,6 +42,34 @@ TEST(RealSleeper, ReturnsAtOnceForAPastTime) {
   const core::UtcNs t = clock.now();
   s.sleep_until(t - kMs);
   EXPECT_GE(clock.now(), t);
+}
+
+// A wait for a day ends as soon as a stop is requested from another thread (the replay across a
+// 24 h gap in the frame times, interrupted by SIGTERM). Were the wake-up lost, the test would hang
+// until ctest's timeout.
+TEST(StopSignal, WakesARealTimeWaitAtOnce) {
+  StopSignal stop;
+  RealSleeper sleeper(&stop);
+  core::SystemClock clock;
+  const core::UtcNs in_a_day = clock.now() + 86'400'000 * kMs;
+  std::thread requester([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    stop.request();
+  });
+  sleeper.sleep_until(in_a_day);
+  requester.join();
+  EXPECT_TRUE(stop.requested());
+  EXPECT_LT(clock.now(), in_a_day);
+  // Once requested, waits return at once and say so.
+  EXPECT_TRUE(stop.wait_until(in_a_day));
+}
+
+TEST(StopSignal, AWaitWithoutAStopRunsToItsTime) {
+  StopSignal stop;
+  core::SystemClock clock;
+  const core::UtcNs soon = clock.now() + 20 * kMs;
+  EXPECT_FALSE(stop.wait_until(soon));
+  EXPECT_GE(clock.now(), soon);
 }
 
 }  // namespace

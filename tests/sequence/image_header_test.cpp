@@ -1,0 +1,103 @@
+#include "sequence/image_header.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <string>
+
+#include "sequence/frame_image.h"
+
+namespace aotrack::sequence {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path temp(const std::string& name) { return fs::path(::testing::TempDir()) / name; }
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+void spit(const fs::path& p, const std::string& bytes) {
+  std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
+}
+
+TEST(ImageHeader, ReadsSizeChannelsAndDepthOfEachFormatWithoutDecoding) {
+  const cv::Mat mono(48, 64, CV_8UC1, cv::Scalar(100));
+  const cv::Mat colour(30, 40, CV_8UC3, cv::Scalar(10, 20, 30));
+  const cv::Mat deep(20, 24, CV_16UC1, cv::Scalar(4000));
+  struct Case {
+    std::string file;
+    cv::Mat image;
+    std::string format;
+    int channels, bits;
+  };
+  const Case cases[] = {{"h.png", mono, "png", 1, 8},    {"h16.png", deep, "png", 1, 16},
+                        {"hc.png", colour, "png", 3, 8}, {"h.pgm", mono, "pnm", 1, 8},
+                        {"h.ppm", colour, "pnm", 3, 8},  {"h16.pgm", deep, "pnm", 1, 16},
+                        {"h.tiff", mono, "tiff", 1, 8},  {"h.jpg", colour, "jpeg", 3, 8}};
+  for (const Case& c : cases) {
+    const fs::path p = temp(c.file);
+    ASSERT_TRUE(cv::imwrite(p.string(), c.image)) << c.file;
+    auto h = read_image_header(p);
+    ASSERT_TRUE(h) << c.file << ": " << h.error().message;
+    ASSERT_TRUE(*h) << c.file;
+    EXPECT_EQ((*h)->format, c.format) << c.file;
+    EXPECT_EQ((*h)->width, c.image.cols) << c.file;
+    EXPECT_EQ((*h)->height, c.image.rows) << c.file;
+    EXPECT_EQ((*h)->channels, c.channels) << c.file;
+    EXPECT_EQ((*h)->bits, c.bits) << c.file;
+    EXPECT_TRUE(check_image_complete(p, **h)) << c.file;
+  }
+}
+
+TEST(ImageHeader, BrokenFilesAreErrorsNamingTheFile) {
+  const fs::path png = temp("whole.png");
+  ASSERT_TRUE(cv::imwrite(png.string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(7))));
+  const std::string bytes = slurp(png);
+  const fs::path empty = temp("empty.png");
+  spit(empty, "");
+  auto e = read_image_header(empty);
+  ASSERT_FALSE(e);
+  EXPECT_NE(e.error().message.find(empty.string() + ": empty file"), std::string::npos);
+  const fs::path cut_header = temp("cut_header.png");
+  spit(cut_header, bytes.substr(0, 20));
+  EXPECT_FALSE(read_image_header(cut_header));
+  const fs::path cut_data = temp("cut_data.png");
+  spit(cut_data, bytes.substr(0, bytes.size() - 20));
+  auto h = read_image_header(cut_data);
+  ASSERT_TRUE(h && *h);
+  auto complete = check_image_complete(cut_data, **h);
+  ASSERT_FALSE(complete);
+  EXPECT_NE(complete.error().message.find("truncated PNG"), std::string::npos);
+  // A binary PGM shorter than its header says.
+  const fs::path pgm = temp("cut.pgm");
+  spit(pgm, "P5\n# a comment\n64 48\n255\n" + std::string(1000, '\x10'));
+  auto hp = read_image_header(pgm);
+  ASSERT_TRUE(hp && *hp);
+  EXPECT_EQ((*hp)->width, 64);
+  auto cp = check_image_complete(pgm, **hp);
+  ASSERT_FALSE(cp);
+  EXPECT_NE(cp.error().message.find("needs 3097"), std::string::npos) << cp.error().message;
+  // Bytes of no known format have no header here: the decoder decides.
+  const fs::path other = temp("other.bin");
+  spit(other, std::string(100, 'x'));
+  auto ho = read_image_header(other);
+  ASSERT_TRUE(ho);
+  EXPECT_FALSE(*ho);
+}
+
+TEST(ReadFrameImage, RefusesAnotherSizeFromTheHeaderBeforeDecoding) {
+  const fs::path p = temp("frame.png");
+  ASSERT_TRUE(cv::imwrite(p.string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(7))));
+  EXPECT_TRUE(read_frame_image(p, FrameDepth::k8, cv::Size(64, 48)));
+  auto wrong = read_frame_image(p, FrameDepth::k8, cv::Size(640, 480));
+  ASSERT_FALSE(wrong);
+  EXPECT_NE(wrong.error().message.find("frame is 64x48 (its header; not decoded), expected 640x480"),
+            std::string::npos)
+      << wrong.error().message;
+}
+
+}  // namespace
+}  // namespace aotrack::sequence
