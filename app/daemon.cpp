@@ -94,8 +94,8 @@ core::Status Daemon::open_frames() {
 void Daemon::warn_config_cameras_unused() const {
   std::string seq_cams;
   for (const auto& c : seq_.description.cameras) {
-    seq_cams += (seq_cams.empty() ? "" : ", ") + c.id + " " +
-                std::to_string(c.intrinsics.width) + "x" + std::to_string(c.intrinsics.height);
+    seq_cams += (seq_cams.empty() ? "" : ", ") + c.id + " " + std::to_string(c.intrinsics.width) +
+                "x" + std::to_string(c.intrinsics.height);
   }
   for (const config::DaemonCamera& c : cfg_.cameras) {
     const auto& k = c.spec.intrinsics;
@@ -104,9 +104,10 @@ void Daemon::warn_config_cameras_unused() const {
     const std::string mine =
         "config camera '" + c.id + "' (" + std::to_string(k.width) + "x" + std::to_string(k.height);
     if (it == seq_.description.cameras.end()) {
-      spdlog::warn("{}) is not in the sequence (cameras: {}): a replay uses the sequence's own "
-                   "camera models; the config's apply to live sources",
-                   mine, seq_cams);
+      spdlog::warn(
+          "{}) is not in the sequence (cameras: {}): a replay uses the sequence's own "
+          "camera models; the config's apply to live sources",
+          mine, seq_cams);
     } else if (it->intrinsics.width != k.width || it->intrinsics.height != k.height) {
       spdlog::warn("{}) differs from the sequence's {}x{}: a replay uses the sequence's model",
                    mine, it->intrinsics.width, it->intrinsics.height);
@@ -263,8 +264,9 @@ void Daemon::on_tracks(const pipeline::FrameSet& set, const tracking::TrackerOut
   const std::uint64_t write_errors = outputs_.write_errors(), udp_errors = outputs_.udp_errors();
   outputs_.write(out);
   if (outputs_.write_errors() > write_errors) {
-    rate_log_.error("tracks-file", "tracks output failed: " + outputs_.file_error() + "; " +
-                                       "track lines lost so far: " + std::to_string(outputs_.lines_lost()));
+    rate_log_.error("tracks-file",
+                    "tracks output failed: " + outputs_.file_error() + "; " +
+                        "track lines lost so far: " + std::to_string(outputs_.lines_lost()));
   }
   if (outputs_.udp_errors() > udp_errors) {
     rate_log_.warn("tracks-udp", outputs_.udp_error() + "; " +
@@ -304,10 +306,10 @@ void Daemon::build_pipeline() {
 
 void Daemon::note_attitude_source(std::int64_t frame, tracking::AttitudeSource source) {
   // IMU and IMU aided by the images are one kind here: north-east-down bearings.
-  const bool true_attitude = source != tracking::AttitudeSource::kImage &&
-                             source != tracking::AttitudeSource::kNone;
-  const int now = true_attitude ? static_cast<int>(tracking::AttitudeSource::kImu)
-                                : static_cast<int>(source);
+  const bool true_attitude =
+      source != tracking::AttitudeSource::kImage && source != tracking::AttitudeSource::kNone;
+  const int now =
+      true_attitude ? static_cast<int>(tracking::AttitudeSource::kImu) : static_cast<int>(source);
   const int before = last_attitude_source_.exchange(now);
   if (before == now || (before < 0 && true_attitude)) return;
   const std::string at = "frame " + std::to_string(frame) + ": ";
@@ -359,9 +361,9 @@ ServiceStatus Daemon::service_status() const {
   }
   if (meta_input_) {
     const auto& mc = meta_input_->counters();
-    s.meta = MetaCounters{mc.datagrams.load(),      mc.nav_samples.load(),
-                          mc.attitude_samples.load(), mc.parse_errors.load(),
-                          mc.rejected_future.load(),  mc.rejected_stale.load()};
+    s.meta =
+        MetaCounters{mc.datagrams.load(),    mc.nav_samples.load(),     mc.attitude_samples.load(),
+                     mc.parse_errors.load(), mc.rejected_future.load(), mc.rejected_stale.load()};
   } else if (live_) {
     s.faults.push_back("no live meta input configured");
   }
@@ -375,7 +377,8 @@ ServiceStatus Daemon::service_status() const {
   if (const int a = last_attitude_source_.load(); a >= 0) {
     const auto src = static_cast<tracking::AttitudeSource>(a);
     if (src == tracking::AttitudeSource::kImage) {
-      s.faults.push_back("no attitude: tracking in the image-stabilised frame, not north-east-down");
+      s.faults.push_back(
+          "no attitude: tracking in the image-stabilised frame, not north-east-down");
     } else if (src == tracking::AttitudeSource::kNone) {
       s.faults.push_back("no attitude: detections cannot be tracked");
     }
@@ -501,6 +504,7 @@ nlohmann::json Daemon::summary() const {
                           {"failures", horizon_->failures()}};
   }
   if (live_) summary["clock_replaced"] = live_counters_.clock_replaced.load();
+  if (!fed_.failure.empty()) summary["failure"] = fed_.failure;
   if (const auto p = problems(); !p.empty()) summary["problems"] = p;
   return summary;
 }
@@ -509,8 +513,8 @@ std::vector<std::string> Daemon::problems() const {
   std::vector<std::string> p;
   if (!fed_.failure.empty()) p.push_back(fed_.failure);
   if (outputs_.lines_lost() > 0) {
-    p.push_back(std::to_string(outputs_.lines_lost()) + " track lines lost: " +
-                outputs_.file_error());
+    p.push_back(std::to_string(outputs_.lines_lost()) +
+                " track lines lost: " + outputs_.file_error());
   }
   // A replay whose frames mostly cannot be used has not replayed the recording.
   const runtime::PipelineReport r = pipeline_->report();

@@ -18,8 +18,9 @@ int usage_error(const std::string& command, const std::string& message) {
 
 int main(int argc, char** argv) {
   using namespace aotrack::app;
-  CLI::App app{"aotrack: detect and track aircraft in airborne camera images, keeping lens "
-               "flares out of the tracks."};
+  CLI::App app{
+      "aotrack: detect and track aircraft in airborne camera images, keeping lens "
+      "flares out of the tracks."};
   app.require_subcommand(1);
   app.fallthrough(false);
   std::vector<std::pair<CLI::App*, CommandAction>> commands;

@@ -103,8 +103,7 @@ std::string prometheus_text(const runtime::PipelineReport& r, const ServiceStatu
       << "aotrack_meta_datagrams_total{outcome=\"rejected\"} " << s.meta->parse_errors << '\n';
     header(o, "aotrack_meta_rejected_time_total", "counter",
            "Of the rejected meta: samples stamped too far from their arrival.");
-    o << "aotrack_meta_rejected_time_total{reason=\"future\"} " << s.meta->rejected_future
-      << '\n'
+    o << "aotrack_meta_rejected_time_total{reason=\"future\"} " << s.meta->rejected_future << '\n'
       << "aotrack_meta_rejected_time_total{reason=\"stale\"} " << s.meta->rejected_stale << '\n';
     header(o, "aotrack_meta_samples_total", "counter", "Live meta samples by kind.");
     o << "aotrack_meta_samples_total{kind=\"nav\"} " << s.meta->nav_samples << '\n'
@@ -140,8 +139,10 @@ nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus
     j["attitude"] = {{"aided", *s.attitude_aided}, {"sigma_deg", s.attitude_sigma_deg}};
   }
   if (s.camera) {
-    j["camera"] = {{"frames", s.camera->frames},         {"lost", s.camera->lost},
-                   {"errors", s.camera->errors},         {"reconnects", s.camera->reconnects},
+    j["camera"] = {{"frames", s.camera->frames},
+                   {"lost", s.camera->lost},
+                   {"errors", s.camera->errors},
+                   {"reconnects", s.camera->reconnects},
                    {"size_mismatch", s.camera->size_mismatch}};
   }
   if (s.meta) {
@@ -159,14 +160,20 @@ nlohmann::json status_json(const runtime::PipelineReport& r, const ServiceStatus
                     {"udp_sent", s.outputs->udp_sent},
                     {"udp_errors", s.outputs->udp_errors}};
   }
-  j["frames"] = {{"submitted", r.submitted},         {"completed", r.completed},
-                 {"dropped_input", r.dropped_input}, {"dropped_late", r.dropped_late},
-                 {"failed", r.failed},               {"degraded", r.degraded},
+  j["frames"] = {{"submitted", r.submitted},
+                 {"completed", r.completed},
+                 {"dropped_input", r.dropped_input},
+                 {"dropped_late", r.dropped_late},
+                 {"failed", r.failed},
+                 {"degraded", r.degraded},
                  {"refused_admission", r.refused_admission},
-                 {"in_flight", r.in_flight},         {"input_queue_depth", r.input_depth}};
+                 {"in_flight", r.in_flight},
+                 {"input_queue_depth", r.input_depth}};
   auto lat = [](const runtime::LatencySummary& l) {
-    return nlohmann::json{{"p50_ms", l.p50_ns * 1e-6}, {"p90_ms", l.p90_ns * 1e-6},
-                          {"p99_ms", l.p99_ns * 1e-6}, {"max_ms", l.max_ns * 1e-6},
+    return nlohmann::json{{"p50_ms", l.p50_ns * 1e-6},
+                          {"p90_ms", l.p90_ns * 1e-6},
+                          {"p99_ms", l.p99_ns * 1e-6},
+                          {"max_ms", l.max_ns * 1e-6},
                           {"count", l.count}};
   };
   nlohmann::json stages = nlohmann::json::object();

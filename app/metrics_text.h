@@ -2,8 +2,8 @@
 // The daemon's metrics in the Prometheus text exposition format (version 0.0.4) and its status
 // as JSON. No Prometheus C++ client is packaged in Debian 12, so the format is written here.
 
-#include <nlohmann/json.hpp>
 #include <cstdint>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -17,7 +17,8 @@ struct CameraCounters {
 };
 struct MetaCounters {
   std::uint64_t datagrams = 0, nav_samples = 0, attitude_samples = 0, parse_errors = 0;
-  std::uint64_t rejected_future = 0, rejected_stale = 0;  // of parse_errors: sample time implausible
+  std::uint64_t rejected_future = 0,
+                rejected_stale = 0;  // of parse_errors: sample time implausible
 };
 
 struct OutputCounters {
@@ -36,9 +37,9 @@ struct ServiceStatus {
   // rotation, and its largest axis sigma [deg]; nullopt before the first frame with attitude.
   std::optional<bool> attitude_aided;
   double attitude_sigma_deg = 0.0;
-  std::vector<std::string> faults;  // current degradations, human-readable
-  std::optional<CameraCounters> camera;  // live sources
-  std::optional<MetaCounters> meta;      // live meta inputs
+  std::vector<std::string> faults;        // current degradations, human-readable
+  std::optional<CameraCounters> camera;   // live sources
+  std::optional<MetaCounters> meta;       // live meta inputs
   std::optional<OutputCounters> outputs;  // the track outputs
 };
 

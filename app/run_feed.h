@@ -29,8 +29,8 @@ struct FeedContext {
   const core::Clock& clock;
   RateLimitedLog& log;
   std::function<bool()> stop_requested;
-  std::function<void()> service_tick;  // SIGHUP reload, watchdog: called between inputs
-  std::int64_t max_frames = 0;         // 0: no limit
+  std::function<void()> service_tick;         // SIGHUP reload, watchdog: called between inputs
+  std::int64_t max_frames = 0;                // 0: no limit
   const runtime::StopSignal* stop = nullptr;  // wakes the replay's waits at once (optional)
 };
 

@@ -55,9 +55,12 @@ core::Result<core::AttitudeSample> parse_attitude_datagram(std::string_view data
     return bad("time outside 1980-01-01 .. 2200-01-01 (\"utc_ns\" or \"utc\")");
   }
   double roll = 0, pitch = 0, yaw = 0;
-  if (!number_in(j, "roll_deg", -180, 180, roll)) return bad("\"roll_deg\" missing or outside -180..180");
-  if (!number_in(j, "pitch_deg", -90, 90, pitch)) return bad("\"pitch_deg\" missing or outside -90..90");
-  if (!number_in(j, "yaw_deg", -360, 360, yaw)) return bad("\"yaw_deg\" missing or outside -360..360");
+  if (!number_in(j, "roll_deg", -180, 180, roll))
+    return bad("\"roll_deg\" missing or outside -180..180");
+  if (!number_in(j, "pitch_deg", -90, 90, pitch))
+    return bad("\"pitch_deg\" missing or outside -90..90");
+  if (!number_in(j, "yaw_deg", -360, 360, yaw))
+    return bad("\"yaw_deg\" missing or outside -360..360");
   s = core::AttitudeSample::from_euler(s.utc_ns, core::EulerZYX::from_deg(roll, pitch, yaw));
   if (j.contains("rates_dps")) {
     const auto& r = j["rates_dps"];

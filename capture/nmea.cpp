@@ -164,7 +164,8 @@ core::Result<NmeaFix> parse_nmea(std::string_view s) {
       return bad("RMC: date " + std::string(f[9]) + " has no day " + std::to_string(dd) +
                  " in month " + std::to_string(mm));
     }
-    fix.date_days = core::days_from_civil(year, static_cast<unsigned>(mm), static_cast<unsigned>(dd));
+    fix.date_days =
+        core::days_from_civil(year, static_cast<unsigned>(mm), static_cast<unsigned>(dd));
     if (f[2] == "A") {
       if (!parse_angle(f[3], f[4], 2, 'N', 'S', 90.0, fix.lat_rad)) return bad("RMC: bad latitude");
       if (!parse_angle(f[5], f[6], 3, 'E', 'W', 180.0, fix.lon_rad)) {

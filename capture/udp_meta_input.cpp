@@ -1,6 +1,7 @@
 #include "capture/udp_meta_input.h"
 
 #include <arpa/inet.h>
+#include <fcntl.h>
 #include <netinet/in.h>
 #include <poll.h>
 #include <sys/socket.h>
@@ -9,9 +10,8 @@
 #include <array>
 #include <cerrno>
 #include <cmath>
-#include <iomanip>
 #include <cstring>
-#include <fcntl.h>
+#include <iomanip>
 #include <sstream>
 
 #include "capture/attitude_datagram.h"
@@ -135,8 +135,7 @@ bool UdpMetaInput::plausible_time(const char* what, core::UtcNs sample, core::Ut
   return false;
 }
 
-void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket,
-                                   core::UtcNs received) {
+void UdpMetaInput::handle_datagram(std::string_view data, bool nmea_socket, core::UtcNs received) {
   counters_.datagrams.fetch_add(1, std::memory_order_relaxed);
   counters_.last_receive_utc.store(received, std::memory_order_relaxed);
   auto fail = [&](const std::string& msg) {

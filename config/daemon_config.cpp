@@ -65,8 +65,8 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     AOTRACK_TRY(file, m.text("file"));
     AOTRACK_CHECK(m.finish());
     cam.id = id;
-    cam.file = std::filesystem::path(file).is_absolute() ? std::filesystem::path(file)
-                                                          : base_dir / file;
+    cam.file =
+        std::filesystem::path(file).is_absolute() ? std::filesystem::path(file) : base_dir / file;
     auto spec = load_camera_yaml(cam.file);
     if (!spec) return yaml_error(name, m.get("file"), m.path("file"), spec.error().message);
     cam.spec = *spec;
@@ -100,7 +100,7 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     AOTRACK_TRY(roi_x, m.opt_integer("roi_x", 0, 65535));
     AOTRACK_TRY(roi_y, m.opt_integer("roi_y", 0, 65535));
     AOTRACK_TRY(format, m.opt_choice("pixel_format",
-                                         {"auto", "GREY", "Y16", "YUYV", "MJPG", "Mono8", "Mono16"}));
+                                     {"auto", "GREY", "Y16", "YUYV", "MJPG", "Mono8", "Mono16"}));
     AOTRACK_TRY(rate, m.opt_number("frame_rate_hz", 0.1, 1000));
     AOTRACK_TRY(exposure, m.opt_number("exposure_us", 0, 10e6));
     AOTRACK_TRY(gain, m.opt_number("gain_db", -100, 100));
@@ -145,8 +145,8 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     if (deadline) pc.deadline_ns = static_cast<std::int64_t>(*deadline * 1e6);
     if (slack) pc.degrade_slack_ns = static_cast<std::int64_t>(*slack * 1e6);
     if (policy) {
-      pc.drop_policy =
-          *policy == "drop_newest" ? runtime::DropPolicy::kDropNewest : runtime::DropPolicy::kDropOldest;
+      pc.drop_policy = *policy == "drop_newest" ? runtime::DropPolicy::kDropNewest
+                                                : runtime::DropPolicy::kDropOldest;
     }
     if (pc.degrade_slack_ns > pc.deadline_ns) {
       return p.error("degrade_slack_ms", "must not exceed deadline_ms");
@@ -176,7 +176,8 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
 
   AOTRACK_TRY(dtm, root.opt_text("dtm"));
   if (dtm) {
-    c.dtm = std::filesystem::path(*dtm).is_absolute() ? std::filesystem::path(*dtm) : base_dir / *dtm;
+    c.dtm =
+        std::filesystem::path(*dtm).is_absolute() ? std::filesystem::path(*dtm) : base_dir / *dtm;
   }
   if (root.has("lens_flare_filter")) {
     AOTRACK_TRY(lff, root.boolean("lens_flare_filter"));
@@ -247,8 +248,8 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
   for (const auto& cam : c.cameras) {
     e << YAML::BeginMap << YAML::Key << "id" << YAML::Value << cam.id << YAML::Key << "file"
       << YAML::Value << cam.file.string() << YAML::Key << "size" << YAML::Value << YAML::Flow
-      << YAML::BeginSeq << cam.spec.intrinsics.width << cam.spec.intrinsics.height
-      << YAML::EndSeq << YAML::EndMap;
+      << YAML::BeginSeq << cam.spec.intrinsics.width << cam.spec.intrinsics.height << YAML::EndSeq
+      << YAML::EndMap;
   }
   e << YAML::EndSeq;
   if (c.source) {
@@ -259,35 +260,35 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
       << (c.source->speed == 0 ? std::string("max") : std::to_string(c.source->speed));
   }
   const auto& lc = c.camera_source;
-  e << YAML::Key << "camera_source" << YAML::Value << YAML::BeginMap                   //
-    << YAML::Key << "width" << YAML::Value << lc.width                                 //
-    << YAML::Key << "height" << YAML::Value << lc.height                               //
-    << YAML::Key << "roi_x" << YAML::Value << lc.roi_x                                 //
-    << YAML::Key << "roi_y" << YAML::Value << lc.roi_y                                 //
-    << YAML::Key << "pixel_format" << YAML::Value << lc.pixel_format                   //
-    << YAML::Key << "frame_rate_hz" << YAML::Value << lc.frame_rate_hz                 //
-    << YAML::Key << "exposure_us" << YAML::Value << lc.exposure_us                     //
+  e << YAML::Key << "camera_source" << YAML::Value << YAML::BeginMap    //
+    << YAML::Key << "width" << YAML::Value << lc.width                  //
+    << YAML::Key << "height" << YAML::Value << lc.height                //
+    << YAML::Key << "roi_x" << YAML::Value << lc.roi_x                  //
+    << YAML::Key << "roi_y" << YAML::Value << lc.roi_y                  //
+    << YAML::Key << "pixel_format" << YAML::Value << lc.pixel_format    //
+    << YAML::Key << "frame_rate_hz" << YAML::Value << lc.frame_rate_hz  //
+    << YAML::Key << "exposure_us" << YAML::Value << lc.exposure_us      //
     << YAML::Key << "gain_db" << YAML::Value
-    << (lc.gain_db ? std::to_string(*lc.gain_db) : std::string("unchanged"))          //
-    << YAML::Key << "buffers" << YAML::Value << lc.buffers                             //
-    << YAML::Key << "reconnect_ms" << YAML::Value << lc.reconnect_ms                   //
-    << YAML::Key << "packet_size" << YAML::Value << lc.packet_size                     //
+    << (lc.gain_db ? std::to_string(*lc.gain_db) : std::string("unchanged"))  //
+    << YAML::Key << "buffers" << YAML::Value << lc.buffers                    //
+    << YAML::Key << "reconnect_ms" << YAML::Value << lc.reconnect_ms          //
+    << YAML::Key << "packet_size" << YAML::Value << lc.packet_size            //
     << YAML::Key << "fake_interface" << YAML::Value << lc.fake_interface << YAML::EndMap;
   const auto& p = c.pipeline;
-  e << YAML::Key << "pipeline" << YAML::Value << YAML::BeginMap                        //
-    << YAML::Key << "threads" << YAML::Value << p.threads                              //
-    << YAML::Key << "max_in_flight" << YAML::Value << p.max_in_flight                  //
-    << YAML::Key << "input_queue_capacity" << YAML::Value << p.input_queue_capacity    //
-    << YAML::Key << "deadline_ms" << YAML::Value << p.deadline_ns / 1e6                //
-    << YAML::Key << "degrade_slack_ms" << YAML::Value << p.degrade_slack_ns / 1e6      //
+  e << YAML::Key << "pipeline" << YAML::Value << YAML::BeginMap                      //
+    << YAML::Key << "threads" << YAML::Value << p.threads                            //
+    << YAML::Key << "max_in_flight" << YAML::Value << p.max_in_flight                //
+    << YAML::Key << "input_queue_capacity" << YAML::Value << p.input_queue_capacity  //
+    << YAML::Key << "deadline_ms" << YAML::Value << p.deadline_ns / 1e6              //
+    << YAML::Key << "degrade_slack_ms" << YAML::Value << p.degrade_slack_ns / 1e6    //
     << YAML::Key << "drop_policy" << YAML::Value
     << (p.drop_policy == runtime::DropPolicy::kDropNewest ? "drop_newest" : "drop_oldest")
     << YAML::EndMap;
-  e << YAML::Key << "meta" << YAML::Value << YAML::BeginMap                             //
-    << YAML::Key << "bind_address" << YAML::Value << c.meta.bind_address                //
-    << YAML::Key << "nmea_udp_port" << YAML::Value << c.meta.nmea_port                  //
-    << YAML::Key << "attitude_udp_port" << YAML::Value << c.meta.attitude_port          //
-    << YAML::Key << "max_age_s" << YAML::Value << c.meta.max_age_s                    //
+  e << YAML::Key << "meta" << YAML::Value << YAML::BeginMap                     //
+    << YAML::Key << "bind_address" << YAML::Value << c.meta.bind_address        //
+    << YAML::Key << "nmea_udp_port" << YAML::Value << c.meta.nmea_port          //
+    << YAML::Key << "attitude_udp_port" << YAML::Value << c.meta.attitude_port  //
+    << YAML::Key << "max_age_s" << YAML::Value << c.meta.max_age_s              //
     << YAML::Key << "max_time_offset_s" << YAML::Value << c.meta.max_time_offset_s << YAML::EndMap;
   e << YAML::Key << "dtm" << YAML::Value << (c.dtm ? c.dtm->string() : std::string("none"));
   e << YAML::Key << "lens_flare_filter" << YAML::Value << c.lens_flare_filter;
@@ -300,8 +301,7 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
     << "preview_every_n" << YAML::Value << c.outputs.preview_every_n << YAML::EndMap;
   e << YAML::Key << "status" << YAML::Value << YAML::BeginMap << YAML::Key << "enabled"
     << YAML::Value << c.status.enabled << YAML::Key << "bind_address" << YAML::Value
-    << c.status.bind_address << YAML::Key << "port" << YAML::Value << c.status.port
-    << YAML::EndMap;
+    << c.status.bind_address << YAML::Key << "port" << YAML::Value << c.status.port << YAML::EndMap;
   e << YAML::Key << "log_level" << YAML::Value << c.log_level;
   emit_algorithm_sections(e, c.algorithms);
   e << YAML::EndMap;

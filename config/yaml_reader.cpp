@@ -43,8 +43,8 @@ std::optional<Error> find_duplicate_key(const YAML::Node& node, const std::strin
   if (depth > 64) return std::nullopt;  // deeper nesting is not ours to check
   if (node.IsSequence()) {
     for (std::size_t i = 0; i < node.size(); ++i) {
-      if (auto e = find_duplicate_key(node[i], name, path + "[" + std::to_string(i) + "]",
-                                      depth + 1)) {
+      if (auto e =
+              find_duplicate_key(node[i], name, path + "[" + std::to_string(i) + "]", depth + 1)) {
         return e;
       }
     }

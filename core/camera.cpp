@@ -1,8 +1,7 @@
 #include "core/camera.h"
 
-#include <algorithm>
-
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 

@@ -29,8 +29,8 @@ constexpr int kMinImageSide = 16;
 constexpr int kMaxImageSide = 65536;
 
 struct Intrinsics {
-  int width = 0;   // [px]
-  int height = 0;  // [px]
+  int width = 0;    // [px]
+  int height = 0;   // [px]
   double fx = 0.0;  // [px]
   double fy = 0.0;  // [px]
   double cx = 0.0;  // principal point [px]
@@ -59,7 +59,7 @@ struct Projection {
 enum class LineSide { kPositive, kNegative, kCentre };
 
 struct FlareLine {
-  double alpha_rad = 0.0;  // [0, pi), counter-clockwise from image +x as displayed
+  double alpha_rad = 0.0;             // [0, pi), counter-clockwise from image +x as displayed
   LineSide side = LineSide::kCentre;  // side of the principal point where the source lies
   bool behind = false;                // source behind the image plane
 };

@@ -29,8 +29,8 @@ std::string check_mask(const cv::Mat& mask, const cv::Mat& image, const char* na
   if (mask.type() != CV_8UC1) {
     e << name << ": expected an 8-bit single-channel mask";
   } else if (mask.size() != image.size()) {
-    e << name << ": mask is " << mask.cols << "x" << mask.rows << " but the frame is "
-      << image.cols << "x" << image.rows;
+    e << name << ": mask is " << mask.cols << "x" << mask.rows << " but the frame is " << image.cols
+      << "x" << image.rows;
   }
   return e.str();
 }
@@ -49,9 +49,9 @@ core::Detection detection_from_blob(const Blob& b, const core::CameraModel& came
     d.ray_cam = *ray;
   } else {
     const core::Intrinsics& k = camera.intrinsics();
-    d.ray_cam = Eigen::Vector3d((d.centroid_px.x() - k.cx) / k.fx,
-                                (d.centroid_px.y() - k.cy) / k.fy, 1.0)
-                    .normalized();
+    d.ray_cam =
+        Eigen::Vector3d((d.centroid_px.x() - k.cx) / k.fx, (d.centroid_px.y() - k.cy) / k.fy, 1.0)
+            .normalized();
   }
   d.box = b.box;
   d.size_px = std::max(b.box.width, b.box.height);
@@ -69,9 +69,8 @@ bool in_mask(const cv::Mat& mask, const core::Detection& d) {
   auto at = [&mask](int x, int y) {
     return x >= 0 && y >= 0 && x < mask.cols && y < mask.rows && mask.at<std::uint8_t>(y, x) != 0;
   };
-  return at(d.pixel.x(), d.pixel.y()) ||
-         at(static_cast<int>(std::lround(d.centroid_px.x())),
-            static_cast<int>(std::lround(d.centroid_px.y())));
+  return at(d.pixel.x(), d.pixel.y()) || at(static_cast<int>(std::lround(d.centroid_px.x())),
+                                            static_cast<int>(std::lround(d.centroid_px.y())));
 }
 
 namespace {

@@ -138,8 +138,7 @@ core::Result<FlareResult> FlareDetector::detect(const cv::Mat& image,
   } else {
     const DirectionEstimate est = search_.search(image, c, cfg_, w);
     const bool light_source =
-        est.sun &&
-        est.sun->area_px >= cfg_.scaled_area(cfg_.light_source_min_area_px, image.cols);
+        est.sun && est.sun->area_px >= cfg_.scaled_area(cfg_.light_source_min_area_px, image.cols);
     if (cfg_.image_needs_light_source && !light_source) {
       // No sun in the frame: whatever lies on a line here is not a ghost.
       FlareResult r = new_result(image, camera, est.alpha_rad, FlareMethod::kImage);

@@ -27,10 +27,10 @@
 #include <oneapi/tbb/global_control.h>
 #include <oneapi/tbb/task_arena.h>
 
+#include <exception>
 #include <functional>
 #include <memory>
 #include <mutex>
-#include <exception>
 #include <stdexcept>
 #include <string>
 #include <tuple>

@@ -10,8 +10,8 @@
 // Thread-safe.
 
 #include <filesystem>
-#include <optional>
 #include <opencv2/core/mat.hpp>
+#include <optional>
 
 #include "core/result.h"
 #include "core/status.h"

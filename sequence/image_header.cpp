@@ -1,10 +1,12 @@
 #include "sequence/image_header.h"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <vector>
 
 namespace aotrack::sequence {
@@ -36,11 +38,21 @@ core::Result<ImageHeader> parse_png(const std::vector<unsigned char>& b, const s
   h.height = static_cast<int>(hh);
   h.bits = b[24];
   switch (b[25]) {
-    case 0: h.channels = 1; break;
-    case 2: h.channels = 3; break;
-    case 3: h.channels = 3; break;  // palette, decoded to colour
-    case 4: h.channels = 2; break;
-    case 6: h.channels = 4; break;
+    case 0:
+      h.channels = 1;
+      break;
+    case 2:
+      h.channels = 3;
+      break;
+    case 3:
+      h.channels = 3;
+      break;  // palette, decoded to colour
+    case 4:
+      h.channels = 2;
+      break;
+    case 6:
+      h.channels = 4;
+      break;
     default:
       return core::Error{f + ": PNG header has colour type " + std::to_string(b[25])};
   }
@@ -106,16 +118,17 @@ core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& b, const 
               : be32(b.data() + o);
   };
   if (b.size() < 8) return core::Error{f + ": truncated TIFF header"};
-  const std::uint32_t ifd = u32(4);
+  // 64-bit offsets: a directory offset near 2^32 must not wrap around into the buffer.
+  const std::uint64_t ifd = u32(4);
   if (ifd < 8 || ifd + 2 > b.size()) {
     return core::Error{f + ": TIFF directory at byte " + std::to_string(ifd) +
                        " is outside the first " + std::to_string(b.size()) + " bytes"};
   }
-  const std::uint32_t n = u16(ifd);
-  if (ifd + 2 + 12ull * n > b.size()) return core::Error{f + ": truncated TIFF directory"};
+  const std::uint64_t n = u16(ifd);
+  if (ifd + 2 + 12 * n > b.size()) return core::Error{f + ": truncated TIFF directory"};
   ImageHeader h;
   h.format = "tiff";
-  for (std::uint32_t k = 0; k < n; ++k) {
+  for (std::uint64_t k = 0; k < n; ++k) {
     const std::size_t e = ifd + 2 + 12 * k;
     const std::uint32_t tag = u16(e), type = u16(e + 2);
     const std::uint32_t value = type == 3 ? u16(e + 8) : u32(e + 8);  // SHORT or LONG
@@ -133,7 +146,8 @@ core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& b, const 
 core::Result<ImageHeader> parse_jpeg(const std::vector<unsigned char>& b, const std::string& f) {
   std::size_t i = 2;
   while (i + 4 <= b.size()) {
-    if (b[i] != 0xFF) return core::Error{f + ": malformed JPEG marker at byte " + std::to_string(i)};
+    if (b[i] != 0xFF)
+      return core::Error{f + ": malformed JPEG marker at byte " + std::to_string(i)};
     const unsigned char m = b[i + 1];
     if (m == 0xFF) {  // fill byte
       ++i;
@@ -174,7 +188,8 @@ core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem
   in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
   b.resize(static_cast<std::size_t>(in.gcount()));
   if (b.empty()) return core::Error{f + ": empty file (0 bytes)"};
-  static constexpr std::array<unsigned char, 8> kPng = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+  static constexpr std::array<unsigned char, 8> kPng = {0x89, 'P',  'N',  'G',
+                                                        0x0D, 0x0A, 0x1A, 0x0A};
   if (b.size() >= 8 && std::memcmp(b.data(), kPng.data(), 8) == 0) {
     auto h = parse_png(b, f);
     if (!h) return h.error();
@@ -207,14 +222,17 @@ core::Status check_image_complete(const std::filesystem::path& file, const Image
   std::ifstream in(file, std::ios::binary);
   if (!in) return core::Error{f + ": cannot open for reading"};
   if (h.format == "png") {
-    static constexpr unsigned char kIend[12] = {0, 0, 0, 0, 'I', 'E', 'N', 'D',
-                                                0xAE, 0x42, 0x60, 0x82};
-    unsigned char tail[12] = {};
-    if (size >= 12) {
-      in.seekg(static_cast<std::streamoff>(size - 12));
-      in.read(reinterpret_cast<char*>(tail), 12);
-    }
-    if (size < 12 || !in || std::memcmp(tail, kIend, 12) != 0) {
+    // The IEND chunk closes the file; some writers append bytes after it, which decoders
+    // ignore, so it is looked for in the last kHeadBytes rather than at the very end.
+    static constexpr unsigned char kIend[12] = {0,   0,   0,    0,    'I',  'E',
+                                                'N', 'D', 0xAE, 0x42, 0x60, 0x82};
+    const std::uintmax_t n = std::min<std::uintmax_t>(size, kHeadBytes);
+    std::vector<unsigned char> tail(static_cast<std::size_t>(n));
+    in.seekg(static_cast<std::streamoff>(size - n));
+    in.read(reinterpret_cast<char*>(tail.data()), static_cast<std::streamsize>(n));
+    const bool found = in && std::search(tail.begin(), tail.end(), std::begin(kIend),
+                                         std::end(kIend)) != tail.end();
+    if (!found) {
       return core::Error{f + ": truncated PNG (" + std::to_string(size) +
                          " bytes, no IEND chunk at the end)"};
     }

@@ -90,23 +90,22 @@ void warn_frame_gaps(SequenceCheck& c, CameraCheck& cc, const CsvTable<core::Fra
     ++cc.frame_gaps;
     if (++listed <= opt.max_listed_per_file) {
       std::ostringstream m;
-      m << "gap of " << std::fixed << std::setprecision(3) << dt << " s ("
-        << std::setprecision(0) << dt / period_s << " frame periods) before frame_index "
-        << table.rows[i].frame_index << ": a real-time replay waits it out";
+      m << "gap of " << std::fixed << std::setprecision(3) << dt << " s (" << std::setprecision(0)
+        << dt / period_s << " frame periods) before frame_index " << table.rows[i].frame_index
+        << ": a real-time replay waits it out";
       add(c, core::Severity::kWarning, file, table.rows[i].line, m.str());
     }
   }
   if (cc.frame_gaps > opt.max_listed_per_file) {
-    add(c, core::Severity::kWarning, file, 0,
-        std::to_string(cc.frame_gaps) + " frame gaps in all");
+    add(c, core::Severity::kWarning, file, 0, std::to_string(cc.frame_gaps) + " frame gaps in all");
   }
 }
 
 // Every image file's header (fast: no decoding): readable, complete, the camera's size. Returns
 // the rows whose file is bad.
 std::vector<bool> check_frame_headers(SequenceCheck& c, CameraCheck& cc, const FrameReader& reader,
-                         const CsvTable<core::FrameTimestamp>& table, const std::string& file,
-                         const CheckOptions& opt) {
+                                      const CsvTable<core::FrameTimestamp>& table,
+                                      const std::string& file, const CheckOptions& opt) {
   const core::Intrinsics& k = cc.spec.intrinsics;
   int listed = 0;
   std::error_code ec;

@@ -33,8 +33,8 @@ struct CameraCheck {
   core::CameraSpec spec;
   StreamTiming frames;
   std::int64_t missing_files = 0;
-  std::int64_t bad_frames = 0;  // image files whose header is broken, cut short or wrong-sized
-  std::int64_t frame_gaps = 0;  // frame intervals over CheckOptions::gap_frame_periods periods
+  std::int64_t bad_frames = 0;   // image files whose header is broken, cut short or wrong-sized
+  std::int64_t frame_gaps = 0;   // frame intervals over CheckOptions::gap_frame_periods periods
   std::string first_frame_type;  // e.g. "8-bit mono 3296x2472", empty when not decoded
   // Meta at the frames' times (with the sequence's max gaps).
   std::int64_t frames_meta_valid = 0;

@@ -260,8 +260,10 @@ core::Result<core::FrameTimestamp> timestamp_row(const RowView& v) {
 std::string nav_sample_problem(const core::NavSample& s) {
   std::ostringstream e;
   const double lat = core::rad2deg(s.position.lat_rad), lon = core::rad2deg(s.position.lon_rad);
-  if (!(std::abs(lat) <= 90.0)) e << "lat_deg " << lat << " outside [-90, 90]";
-  else if (!(std::abs(lon) <= 180.0)) e << "lon_deg " << lon << " outside [-180, 180]";
+  if (!(std::abs(lat) <= 90.0))
+    e << "lat_deg " << lat << " outside [-90, 90]";
+  else if (!(std::abs(lon) <= 180.0))
+    e << "lon_deg " << lon << " outside [-180, 180]";
   else if (!(s.position.alt_m >= kMinAltM && s.position.alt_m <= kMaxAltM)) {
     e << "alt_m " << s.position.alt_m << " outside [" << kMinAltM << ", " << kMaxAltM << "]";
   } else if (s.vel_ned_mps && !(s.vel_ned_mps->cwiseAbs().maxCoeff() <= kMaxSpeedMps)) {

@@ -40,8 +40,8 @@ TEST(Nmea, ParsesGga) {
 }
 
 TEST(Nmea, ParsesRmcWithDateAndSouthWest) {
-  auto r = parse_nmea(
-      with_checksum("GNRMC,235959.50,A,3351.500,S,15112.250,W,120.0,245.5,250822,,,A"));
+  auto r =
+      parse_nmea(with_checksum("GNRMC,235959.50,A,3351.500,S,15112.250,W,120.0,245.5,250822,,,A"));
   ASSERT_TRUE(r) << r.error().message;
   EXPECT_EQ(r->type, NmeaType::kRmc);
   EXPECT_EQ(*r->date_days, core::days_from_civil(2022, 8, 25));
@@ -112,7 +112,8 @@ TEST(Nmea, TimeOfDayResolvesAcrossMidnight) {
   EXPECT_EQ(resolve_time_of_day(late, day + 2 * core::kNsPerSecond), day - core::kNsPerSecond);
   EXPECT_EQ(resolve_time_of_day(5 * core::kNsPerSecond, day + 4 * core::kNsPerSecond),
             day + 5 * core::kNsPerSecond);
-  EXPECT_EQ(resolve_time_of_day(1 * core::kNsPerSecond, day - core::kNsPerSecond), day + core::kNsPerSecond);
+  EXPECT_EQ(resolve_time_of_day(1 * core::kNsPerSecond, day - core::kNsPerSecond),
+            day + core::kNsPerSecond);
 }
 
 }  // namespace

@@ -84,13 +84,15 @@ TEST(UdpMetaInput, ReceivesNmeaAndAttitudeOnLoopback) {
   ASSERT_TRUE(started) << started.error().message;
   ASSERT_GT(in.nmea_port(), 0);
   ASSERT_GT(in.attitude_port(), 0);
-  send_udp(in.nmea_port(), nmea("GPGSV,3,1,11,03,03,111,00") +
-                               nmea("GNGGA,144500.00,4657.000,N,00727.000,E,1,12,0.8,2240.0,M,48.5,M,,"));
-  send_udp(in.attitude_port(), R"({"type":"attitude","utc_ns":)" +
-                                   std::to_string(day + (14 * 3600 + 45 * 60) * core::kNsPerSecond) +
-                                   R"(,"roll_deg":3,"pitch_deg":2,"yaw_deg":245})");
-  send_udp(in.attitude_port(), "{\"type\":\"attitude\"");     // truncated: counted error
-  send_udp(in.nmea_port(), "$GNGGA,garbage*00\r\n");          // bad checksum: counted error
+  send_udp(in.nmea_port(),
+           nmea("GPGSV,3,1,11,03,03,111,00") +
+               nmea("GNGGA,144500.00,4657.000,N,00727.000,E,1,12,0.8,2240.0,M,48.5,M,,"));
+  send_udp(in.attitude_port(),
+           R"({"type":"attitude","utc_ns":)" +
+               std::to_string(day + (14 * 3600 + 45 * 60) * core::kNsPerSecond) +
+               R"(,"roll_deg":3,"pitch_deg":2,"yaw_deg":245})");
+  send_udp(in.attitude_port(), "{\"type\":\"attitude\"");  // truncated: counted error
+  send_udp(in.nmea_port(), "$GNGGA,garbage*00\r\n");       // bad checksum: counted error
   ASSERT_TRUE(c.wait_for(1, 1, 2));
   in.stop();
   EXPECT_EQ(c.nav[0].utc_ns, day + (14 * 3600 + 45 * 60) * core::kNsPerSecond);
@@ -118,7 +120,9 @@ TEST(UdpMetaInput, SharedPortAcceptsBothKinds) {
   UdpMetaInput in(cfg, sink_for(c), clock);
   auto started = in.start();
   ASSERT_TRUE(started) << started.error().message;
-  send_udp(port, R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})");
+  send_udp(
+      port,
+      R"({"type":"attitude","utc_ns":1661438700000000000,"roll_deg":0,"pitch_deg":0,"yaw_deg":0})");
   send_udp(port, nmea("GPGGA,144500.00,4657.000,N,00727.000,E,1,12,0.8,500.0,M,,M,,"));
   ASSERT_TRUE(c.wait_for(1, 1, 0));
 }
@@ -142,9 +146,16 @@ TEST(UdpMetaInput, EveryDatagramIsCounted) {
   sink.nav = [&](const core::NavSample&) { ++samples; };
   sink.attitude = [&](const core::AttitudeSample&) { ++samples; };
   UdpMetaInput in(UdpMetaInputConfig{}, sink, clock);
-  const std::string good_gga = nmea("GPGGA,144500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
-  const std::string cases[] = {"", "\r\n\r\n", "   ", "{", "{\"type\":\"attitude\"}",
-                               "$GPGGA,garbage*00", nmea("GPGSV,1,1,00"), good_gga};
+  const std::string good_gga =
+      nmea("GPGGA,144500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,");
+  const std::string cases[] = {"",
+                               "\r\n\r\n",
+                               "   ",
+                               "{",
+                               "{\"type\":\"attitude\"}",
+                               "$GPGGA,garbage*00",
+                               nmea("GPGSV,1,1,00"),
+                               good_gga};
   for (const std::string& d : cases) {
     const auto& c = in.counters();
     const std::uint64_t e0 = c.parse_errors, i0 = c.ignored_sentences;
@@ -176,7 +187,7 @@ TEST(UdpMetaInput, SamplesStampedFarFromTheirArrivalAreRejectedAndHideNothing) {
            R"(,"roll_deg":0,"pitch_deg":2,"yaw_deg":90})";
   };
   const std::int64_t t0 = clock.now();
-  in.handle_datagram(attitude(t0 + 10'000'000'000), false, clock.now());       // +10 s
+  in.handle_datagram(attitude(t0 + 10'000'000'000), false, clock.now());        // +10 s
   in.handle_datagram(attitude(4'070'908'800'000'000'000), false, clock.now());  // 2099
   in.handle_datagram(attitude(t0 - 3'600'000'000'000), false, clock.now());     // an hour old
   in.handle_datagram(nmea("GPGGA,154500,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), true,
@@ -193,8 +204,9 @@ TEST(UdpMetaInput, SamplesStampedFarFromTheirArrivalAreRejectedAndHideNothing) {
     in.handle_datagram(attitude(clock.now()), false, clock.now());
     if (i % 10 == 0) {
       char gga[96];
-      std::snprintf(gga, sizeof gga, "GPGGA,1445%02d.%02d,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,",
-                    i / 50, (i % 50) * 2);
+      std::snprintf(gga, sizeof gga,
+                    "GPGGA,1445%02d.%02d,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,", i / 50,
+                    (i % 50) * 2);
       in.handle_datagram(nmea(gga), true, clock.now());
     }
   }

@@ -26,8 +26,8 @@ TEST(DaemonConfig, ShippedDefaultLoads) {
 }
 
 std::string with_camera(const std::string& rest) {
-  return "cameras:\n  - id: nose\n    file: " + (kConfigDir / "cameras/nose_pod_8mp.yaml").string() +
-         "\n" + rest;
+  return "cameras:\n  - id: nose\n    file: " +
+         (kConfigDir / "cameras/nose_pod_8mp.yaml").string() + "\n" + rest;
 }
 
 TEST(DaemonConfig, ErrorsNameFileLineKeyAndRange) {

@@ -92,10 +92,10 @@ class Faults : public ::testing::Test {
   // below a pixel (no tracks), at 640x480 it is tracked from the first frame.
   fs::path simulate(double duration_s = 2.0, const std::string& size = "160x120") {
     const fs::path seq = dir_ / "seq";
-    const auto r = run_command(kBin + " sim " +
-                               (kSrc / "tests/data/scenarios/short_headon.yaml").string() +
-                               " --out " + seq.string() + " --size " + size + " --camera left" +
-                               " --quiet --overwrite --duration " + std::to_string(duration_s));
+    const auto r =
+        run_command(kBin + " sim " + (kSrc / "tests/data/scenarios/short_headon.yaml").string() +
+                    " --out " + seq.string() + " --size " + size + " --camera left" +
+                    " --quiet --overwrite --duration " + std::to_string(duration_s));
     EXPECT_EQ(r.exit_code, 0) << r.err;
     return seq;
   }
@@ -132,12 +132,11 @@ class Faults : public ::testing::Test {
 TEST_F(Faults, ImagesBelowTheMinimumSizeAreRejectedNamingTheFile) {
   for (const cv::Size s : {cv::Size(1, 1), cv::Size(2, 2), cv::Size(1, 480), cv::Size(640, 1),
                            cv::Size(100, 3), cv::Size(15, 64)}) {
-    const fs::path img = dir_ / ("tiny_" + std::to_string(s.width) + "x" +
-                                 std::to_string(s.height) + ".png");
+    const fs::path img =
+        dir_ / ("tiny_" + std::to_string(s.width) + "x" + std::to_string(s.height) + ".png");
     ASSERT_TRUE(cv::imwrite(img.string(), cv::Mat(s, CV_8UC1, cv::Scalar(90))));
     for (const std::string cmd : {"flare", "detect"}) {
-      const auto r =
-          run_command(kBin + " " + cmd + " --image " + img.string() + " --hfov-deg 30");
+      const auto r = run_command(kBin + " " + cmd + " --image " + img.string() + " --hfov-deg 30");
       EXPECT_EQ(r.exit_code, 2) << cmd << " " << img << ": " << r.err;
       EXPECT_NE(r.err.find(img.string()), std::string::npos) << r.err;
       EXPECT_NE(r.err.find("each side must be 16..65536 px"), std::string::npos) << r.err;
@@ -192,11 +191,10 @@ TEST_F(Faults, SigtermDuringATimestampGapStopsAtOnceWithTheSummaryAndTheTracks) 
   EXPECT_NE(info.out.find("before frame_index 10"), std::string::npos) << info.out;
 
   const fs::path tracks = dir_ / "tracks.jsonl";
-  const std::string cmd = "exec " + kBin + " run --config " +
-                          (kSrc / "config/aotrack.yaml").string() + " --source replay:" +
-                          seq.string() + " --speed 1 --tracks " + tracks.string() +
-                          " --summary-json " + (dir_ / "summary.json").string() + " 2>" +
-                          (dir_ / "err.txt").string();
+  const std::string cmd =
+      "exec " + kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +
+      " --source replay:" + seq.string() + " --speed 1 --tracks " + tracks.string() +
+      " --summary-json " + (dir_ / "summary.json").string() + " 2>" + (dir_ / "err.txt").string();
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {
@@ -247,12 +245,10 @@ TEST_F(Faults, TracksToAFullDiskFailTheRunAndAreCounted) {
 TEST_F(Faults, TracksToAClosedPipeFailTheRun) {
   const fs::path seq = simulate(2.0, "640x480");
   const fs::path rc = dir_ / "rc";
-  run_command("(" + kBin + " run --config " +
-                             (kSrc / "config/aotrack.yaml").string() + " --source replay:" +
-                             seq.string() + " --speed max --tracks - --summary-json " +
-                             (dir_ / "summary.json").string() + " 2>" +
-                             (dir_ / "err.txt").string() + "; echo $? > " + rc.string() +
-                             ") | head -n 1 > /dev/null");
+  run_command("(" + kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +
+              " --source replay:" + seq.string() + " --speed max --tracks - --summary-json " +
+              (dir_ / "summary.json").string() + " 2>" + (dir_ / "err.txt").string() +
+              "; echo $? > " + rc.string() + ") | head -n 1 > /dev/null");
   const std::string err = slurp(dir_ / "err.txt");
   EXPECT_EQ(std::stoi(slurp(rc)), 1) << err;
   EXPECT_NE(err.find("stdout: Broken pipe"), std::string::npos) << err;
@@ -301,8 +297,7 @@ TEST_F(Faults, BadAddressesAndPortsAreConfigErrorsNamingTheKey) {
   }
   const fs::path cfg = config_with("");
   std::string text = slurp(cfg);
-  text = std::regex_replace(text, std::regex("bind_address: 127.0.0.1"),
-                            "bind_address: 999.1.1.1");
+  text = std::regex_replace(text, std::regex("bind_address: 127.0.0.1"), "bind_address: 999.1.1.1");
   spit(cfg, text);
   const auto r = run_replay(seq, "--tracks /dev/null", cfg.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
@@ -410,19 +405,19 @@ TEST_F(Faults, DuplicateYamlKeysAreErrorsWithBothLines) {
 TEST_F(Faults, InfoChecksEveryFramesHeaderAndTheMetaFiles) {
   const fs::path seq = simulate();
   const std::string good = slurp(frame(seq, 3));
-  spit(frame(seq, 3), good.substr(0, good.size() / 2));            // truncated
-  spit(frame(seq, 4), "");                                          // zero bytes
-  spit(frame(seq, 5), std::string(3000, '\x5a'));                   // no image at all
+  spit(frame(seq, 3), good.substr(0, good.size() / 2));  // truncated
+  spit(frame(seq, 4), "");                               // zero bytes
+  spit(frame(seq, 5), std::string(3000, '\x5a'));        // no image at all
   ASSERT_TRUE(cv::imwrite(frame(seq, 6).string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(1))));
-  spit(frame(seq, 7), png_bomb(30000, 30000, 10));                  // oversized
+  spit(frame(seq, 7), png_bomb(30000, 30000, 10));                    // oversized
   spit(seq / "attitude.csv", "utc_ns,roll_deg,pitch_deg,yaw_deg\n");  // header only
   const auto r = run_command(kBin + " info " + seq.string());
   EXPECT_EQ(r.exit_code, 1);
   for (const char* want :
        {"frame_index 3:", "truncated PNG", "frame_index 4:", "empty file (0 bytes)",
-        "frame_index 5:", "not a PNG, PGM/PPM, TIFF or JPEG file", "frame_index 6:",
-        "frame is 64x48 (its header), camera 'left' is 160x120", "frame_index 7:",
-        "frame is 30000x30000", "no attitude samples", "bad frame files: 5"}) {
+        "frame_index 5:", "not a PNG, PGM/PPM, TIFF or JPEG file",
+        "frame_index 6:", "frame is 64x48 (its header), camera 'left' is 160x120",
+        "frame_index 7:", "frame is 30000x30000", "no attitude samples", "bad frame files: 5"}) {
     EXPECT_NE(r.out.find(want), std::string::npos) << want << "\n" << r.out;
   }
 }
@@ -447,8 +442,9 @@ TEST_F(Faults, IdleHttpClientsDoNotBlockTheStatusEndpoint) {
   std::string text = slurp(cfg);
   text = std::regex_replace(text, std::regex("  port: 8078"), "  port: " + std::to_string(port));
   spit(cfg, text);
-  const std::string cmd = "exec " + kBin + " run --config " + cfg.string() + " --source replay:" +
-                          seq.string() + " --speed 1 --tracks /dev/null 2>/dev/null";
+  const std::string cmd = "exec " + kBin + " run --config " + cfg.string() +
+                          " --source replay:" + seq.string() +
+                          " --speed 1 --tracks /dev/null 2>/dev/null";
   const pid_t pid = ::fork();
   ASSERT_GE(pid, 0);
   if (pid == 0) {

@@ -76,17 +76,19 @@ class LiveCamera : public ::testing::Test {
     const fs::path p = dir_ / "aotrack.yaml";
     std::ofstream c(p);
     c << "cameras:\n  - id: fake\n    file: " << (dir_ / "camera.yaml").string() << "\n"
-      << "camera_source:\n" << camera_source
-      << "outputs:\n  tracks_file: " << (dir_ / "tracks.jsonl").string() << "\n"
+      << "camera_source:\n"
+      << camera_source << "outputs:\n  tracks_file: " << (dir_ / "tracks.jsonl").string() << "\n"
       << "  preview_dir: " << (dir_ / "preview").string() << "\n  preview_every_n: 5\n"
-      << "status:\n  enabled: false\n" << extra;
+      << "status:\n  enabled: false\n"
+      << extra;
     return p;
   }
 
   // `aotrack run` on `cfg` from `source`, `extra` appended to the command line.
   static test::CommandOutput run_daemon(const fs::path& cfg, const std::string& source,
                                         const std::string& extra) {
-    return run_command(kBin + " run --config " + cfg.string() + " --source " + source + " " + extra);
+    return run_command(kBin + " run --config " + cfg.string() + " --source " + source + " " +
+                       extra);
   }
 
   fs::path dir_;
@@ -112,7 +114,8 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
       ::gmtime_r(&t, &tm);
       const int cs = static_cast<int>((ns.count() / 10'000'000) % 100);
       char gga[128];
-      std::snprintf(gga, sizeof gga, "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
+      std::snprintf(gga, sizeof gga,
+                    "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
                     tm.tm_hour, tm.tm_min, tm.tm_sec, cs);
       send_udp(nmea_port, nmea(gga));
       send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " + std::to_string(ns.count()) +
@@ -164,10 +167,63 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
   EXPECT_EQ(pngs, s["preview"]["written"].get<int>());
 }
 
+// Attitude datagrams stamped 10 s ahead and GGAs an hour ahead, twice a second among good ones:
+// rejected and counted, and the meta stays fresh (before, the future sample opened a gap in the
+// meta feed that made every frame's meta invalid until its time came).
+TEST_F(LiveCamera, FutureDatedMetaIsRejectedAndDoesNotHideTheGoodSamples) {
+  const int nmea_port = 20000 + static_cast<int>(::getpid() % 20000);
+  const int att_port = nmea_port + 1;
+  const fs::path cfg = write_config(
+      "  fake_interface: true\n  frame_rate_hz: 10\n  pixel_format: Mono8\n",
+      "meta:\n  bind_address: 127.0.0.1\n  nmea_udp_port: " + std::to_string(nmea_port) +
+          "\n  attitude_udp_port: " + std::to_string(att_port) + "\n  max_age_s: 1.0\n");
+  std::atomic<bool> stop{false};
+  std::thread sender([&] {
+    for (int k = 0; !stop; ++k) {
+      const auto now = std::chrono::system_clock::now();
+      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch());
+      const std::time_t t = std::chrono::system_clock::to_time_t(now);
+      std::tm tm{};
+      ::gmtime_r(&t, &tm);
+      const int cs = static_cast<int>((ns.count() / 10'000'000) % 100);
+      if (k % 10 == 5) {  // twice a second, from before the daemon is up to its end
+        send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " +
+                               std::to_string(ns.count() + 10'000'000'000) +
+                               ", \"roll_deg\": 0.0, \"pitch_deg\": 2.0, \"yaw_deg\": 180.0}");
+        char ahead[128];
+        std::snprintf(ahead, sizeof ahead,
+                      "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
+                      (tm.tm_hour + 1) % 24, tm.tm_min, tm.tm_sec, cs);
+        send_udp(nmea_port, nmea(ahead));
+      }
+      char gga[128];
+      std::snprintf(gga, sizeof gga,
+                    "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
+                    tm.tm_hour, tm.tm_min, tm.tm_sec, cs);
+      send_udp(nmea_port, nmea(gga));
+      send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " + std::to_string(ns.count()) +
+                             ", \"roll_deg\": 0.0, \"pitch_deg\": 2.0, \"yaw_deg\": 180.0}");
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    }
+  });
+  const auto r = run_daemon(cfg, "aravis:Fake_1",
+                            "--max-frames 20 --summary-json " + (dir_ / "summary.json").string());
+  stop = true;
+  sender.join();
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto s = nlohmann::json::parse(slurp(dir_ / "summary.json"));
+  SCOPED_TRACE(s.dump(2));
+  EXPECT_GT(s["meta"]["nav_samples"].get<int>(), 0);
+  EXPECT_GT(s["meta"]["attitude_samples"].get<int>(), 0);
+  EXPECT_GE(s["meta"]["rejected_future"].get<int>(), 2);
+  EXPECT_EQ(s["meta"]["rejected_future"], s["meta"]["rejected"]);
+  EXPECT_TRUE(s["meta_fresh"].get<bool>()) << "a future-dated sample hid the good ones";
+}
+
 TEST_F(LiveCamera, UnreadableDtmDegradesTheServiceInsteadOfStoppingIt) {
   std::ofstream(dir_ / "broken.tif") << "not a GeoTIFF";
-  const fs::path cfg = write_config("  fake_interface: true\n",
-                                    "dtm: " + (dir_ / "broken.tif").string() + "\n");
+  const fs::path cfg =
+      write_config("  fake_interface: true\n", "dtm: " + (dir_ / "broken.tif").string() + "\n");
   const auto r = run_daemon(cfg, "aravis:Fake_1",
                             "--max-frames 3 --summary-json " + (dir_ / "summary.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -176,7 +232,8 @@ TEST_F(LiveCamera, UnreadableDtmDegradesTheServiceInsteadOfStoppingIt) {
   EXPECT_EQ(s["state"], "degraded") << s.dump(2);
   EXPECT_FALSE(s["dtm_available"].get<bool>());
   bool named = false;
-  for (const auto& f : s["faults"]) named = named || f.get<std::string>().find("broken.tif") != std::string::npos;
+  for (const auto& f : s["faults"])
+    named = named || f.get<std::string>().find("broken.tif") != std::string::npos;
   EXPECT_TRUE(named) << s["faults"].dump();
   EXPECT_EQ(s["frames"]["submitted"], 3);
 }

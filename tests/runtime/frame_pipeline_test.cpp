@@ -163,8 +163,8 @@ TEST(FramePipeline, RefusesAtAdmissionAFrameWithLessTimeLeftThanTheServiceTime) 
   p.submit({}, clock.now() - 30 * kMs, 2);  // 70 ms left: admitted, completes
   p.drain();
   EXPECT_EQ(rec.sink_order, iota_vec(3));
-  EXPECT_EQ(rec.sink_fates,
-            (std::vector<FrameFate>{FrameFate::kCompleted, FrameFate::kLate, FrameFate::kCompleted}));
+  EXPECT_EQ(rec.sink_fates, (std::vector<FrameFate>{FrameFate::kCompleted, FrameFate::kLate,
+                                                    FrameFate::kCompleted}));
   EXPECT_EQ(decoded.load(), 2);
   EXPECT_EQ(rec.flare_order, (std::vector<std::uint64_t>{0, 2}));
   const PipelineReport r = p.report();

@@ -71,6 +71,12 @@ TEST(ImageHeader, BrokenFilesAreErrorsNamingTheFile) {
   auto complete = check_image_complete(cut_data, **h);
   ASSERT_FALSE(complete);
   EXPECT_NE(complete.error().message.find("truncated PNG"), std::string::npos);
+  // Bytes after IEND (some writers append metadata) do not make a PNG incomplete.
+  const fs::path trailing = temp("trailing.png");
+  spit(trailing, bytes + "appended by some tool");
+  auto ht = read_image_header(trailing);
+  ASSERT_TRUE(ht && *ht);
+  EXPECT_TRUE(check_image_complete(trailing, **ht));
   // A binary PGM shorter than its header says.
   const fs::path pgm = temp("cut.pgm");
   spit(pgm, "P5\n# a comment\n64 48\n255\n" + std::string(1000, '\x10'));
@@ -80,6 +86,13 @@ TEST(ImageHeader, BrokenFilesAreErrorsNamingTheFile) {
   auto cp = check_image_complete(pgm, **hp);
   ASSERT_FALSE(cp);
   EXPECT_NE(cp.error().message.find("needs 3097"), std::string::npos) << cp.error().message;
+  // A TIFF whose directory offset is near 2^32 (found by fuzz_frame: the offset wrapped).
+  const fs::path wraps = temp("wraps.tiff");
+  spit(wraps, std::string("II*\0", 4) + std::string(54, '\xff'));
+  auto hw = read_image_header(wraps);
+  ASSERT_FALSE(hw);
+  EXPECT_NE(hw.error().message.find("TIFF directory at byte 4294967295"), std::string::npos)
+      << hw.error().message;
   // Bytes of no known format have no header here: the decoder decides.
   const fs::path other = temp("other.bin");
   spit(other, std::string(100, 'x'));
@@ -94,8 +107,9 @@ TEST(ReadFrameImage, RefusesAnotherSizeFromTheHeaderBeforeDecoding) {
   EXPECT_TRUE(read_frame_image(p, FrameDepth::k8, cv::Size(64, 48)));
   auto wrong = read_frame_image(p, FrameDepth::k8, cv::Size(640, 480));
   ASSERT_FALSE(wrong);
-  EXPECT_NE(wrong.error().message.find("frame is 64x48 (its header; not decoded), expected 640x480"),
-            std::string::npos)
+  EXPECT_NE(
+      wrong.error().message.find("frame is 64x48 (its header; not decoded), expected 640x480"),
+      std::string::npos)
       << wrong.error().message;
 }
 

@@ -202,7 +202,8 @@ TEST(SequenceRoundTrip, WrongFrameSizeAndBadYamlAreReported) {
                                           cv::Mat(10, 10, CV_8UC1, cv::Scalar(0))));
   const SequenceCheck c = check_sequence(dir);
   const std::string report = format_sequence_check(c);
-  EXPECT_NE(report.find("frame is 10x10 (its header), camera 'left' is 32x24"), std::string::npos) << report;
+  EXPECT_NE(report.find("frame is 10x10 (its header), camera 'left' is 32x24"), std::string::npos)
+      << report;
   {
     std::ofstream y(dir / "sequence.yaml", std::ios::app);
     y << "nonsense_key: 1\n";
