@@ -40,6 +40,11 @@ core::Result<cv::Mat> read_frame_image(const std::filesystem::path& file, FrameD
                                        std::optional<cv::Size> expected) {
   auto header = read_image_header(file);
   if (!header) return header.error();
+  // A sequence's frame (a size is expected) must be of a format whose header is checked here:
+  // OpenCV would otherwise try its other decoders (JPEG 2000, EXR, ...) at any declared size.
+  if (!*header && expected) {
+    return core::Error{file.string() + ": not a PNG, PGM/PPM, TIFF or JPEG file (not decoded)"};
+  }
   if (*header) {
     const ImageHeader& h = **header;
     const std::string size = std::to_string(h.width) + "x" + std::to_string(h.height);

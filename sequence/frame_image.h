@@ -22,7 +22,9 @@ enum class FrameDepth { kKeep, k8 };
 
 // The header is read first (sequence/image_header.h): a file whose header is cut short, whose
 // data is truncated, that declares more than core::kMaxImageSide a side or, with `expected`,
-// another size, is an error naming the file, and is not decoded.
+// another size, is an error naming the file, and is not decoded. With `expected` (a sequence's
+// frame) the file must be PNG, PGM/PPM, TIFF or JPEG; without it other formats OpenCV reads are
+// decoded as they are.
 core::Result<cv::Mat> read_frame_image(const std::filesystem::path& file,
                                        FrameDepth depth = FrameDepth::kKeep,
                                        std::optional<cv::Size> expected = std::nullopt);
