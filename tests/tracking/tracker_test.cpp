@@ -153,6 +153,16 @@ Eigen::Matrix3d pan_since_previous(const core::CameraModel& cam, int k) {
   return test::R_CN(cam, at(k)) * test::R_CN(cam, at(k - 1)).transpose();
 }
 
+// That rotation as the differencing registration reports it (0.3 px one sigma).
+ImageRotation measured_pan(const core::CameraModel& cam, int k) {
+  ImageRotation ir;
+  ir.previous_frame_index = k - 1;
+  ir.R_current_previous = pan_since_previous(cam, k);
+  const double sig = 0.3 / cam.K()(0, 0);
+  ir.cov = sig * sig * Eigen::Matrix3d::Identity();
+  return ir;
+}
+
 // No attitude source, the camera pans 0.2 deg per frame in yaw (the images measure it) and the
 // target stands still in the world, so it moves across the image: the stabilised frame holds
 // it still, one track is confirmed and its bearing stays where it started.
@@ -169,14 +179,7 @@ TEST(Tracker, WithoutAttitudeTheImagesRotationStabilisesTheTrack) {
     m.attitude_valid = false;
     m.nav_valid = false;
     TrackerInput in = frame_input(k, m, cam, {detection_at(cam, px, 30.0)});
-    if (k > 0) {
-      ImageRotation ir;
-      ir.previous_frame_index = k - 1;
-      ir.R_current_previous = pan_since_previous(cam, k);
-      const double sig = 0.3 / cam.K()(0, 0);
-      ir.cov = sig * sig * Eigen::Matrix3d::Identity();
-      in.cameras[0].image_rotation = ir;
-    }
+    if (k > 0) in.cameras[0].image_rotation = measured_pan(cam, k);
     auto r = tracker.process(in);
     ASSERT_TRUE(r.ok()) << r.error().message;
     EXPECT_EQ(r->stats.attitude_source, AttitudeSource::kImage);
@@ -209,14 +212,7 @@ TEST(Tracker, ATargetKeptCentredIsNotRejectedAsStaticWithoutAttitude) {
                                   ownship_at(0.1 * k));
       m.attitude_valid = with_source;
       TrackerInput in = frame_input(k, m, cam, {detection_at(cam, centre, 30.0)});
-      if (k > 0) {
-        ImageRotation ir;
-        ir.previous_frame_index = k - 1;
-        ir.R_current_previous = pan_since_previous(cam, k);
-        const double sig = 0.3 / cam.K()(0, 0);
-        ir.cov = sig * sig * Eigen::Matrix3d::Identity();
-        in.cameras[0].image_rotation = ir;
-      }
+      if (k > 0) in.cameras[0].image_rotation = measured_pan(cam, k);
       auto r = tracker.process(in);
       EXPECT_TRUE(r.ok());
       if (r) last = *r;
