@@ -57,6 +57,24 @@ void send_udp(int port, const std::string& payload) {
   ::close(fd);
 }
 
+// The ownship's navigation now (level over the Alps): one GGA and one attitude datagram,
+// stamped `ahead_ns` after the present (0: a good sample).
+void send_meta_now(int nmea_port, int att_port, std::int64_t ahead_ns = 0) {
+  const auto now = std::chrono::system_clock::now() + std::chrono::nanoseconds(ahead_ns);
+  const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch());
+  const std::time_t t = std::chrono::system_clock::to_time_t(now);
+  std::tm tm{};
+  ::gmtime_r(&t, &tm);
+  const int cs = static_cast<int>((ns.count() / 10'000'000) % 100);
+  char gga[128];
+  std::snprintf(gga, sizeof gga,
+                "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
+                tm.tm_hour, tm.tm_min, tm.tm_sec, cs);
+  send_udp(nmea_port, nmea(gga));
+  send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " + std::to_string(ns.count()) +
+                         ", \"roll_deg\": 0.0, \"pitch_deg\": 2.0, \"yaw_deg\": 180.0}");
+}
+
 class LiveCamera : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -103,23 +121,11 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
       "meta:\n  bind_address: 127.0.0.1\n  nmea_udp_port: " + std::to_string(nmea_port) +
           "\n  attitude_udp_port: " + std::to_string(att_port) + "\n  max_age_s: 1.0\n");
 
-  // The ownship's navigation, sent at 20 Hz while the daemon runs: level over the Alps.
+  // The ownship's navigation, sent at 20 Hz while the daemon runs.
   std::atomic<bool> stop{false};
   std::thread sender([&] {
     while (!stop) {
-      const auto now = std::chrono::system_clock::now();
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch());
-      const std::time_t t = std::chrono::system_clock::to_time_t(now);
-      std::tm tm{};
-      ::gmtime_r(&t, &tm);
-      const int cs = static_cast<int>((ns.count() / 10'000'000) % 100);
-      char gga[128];
-      std::snprintf(gga, sizeof gga,
-                    "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
-                    tm.tm_hour, tm.tm_min, tm.tm_sec, cs);
-      send_udp(nmea_port, nmea(gga));
-      send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " + std::to_string(ns.count()) +
-                             ", \"roll_deg\": 0.0, \"pitch_deg\": 2.0, \"yaw_deg\": 180.0}");
+      send_meta_now(nmea_port, att_port);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });
@@ -167,9 +173,9 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
   EXPECT_EQ(pngs, s["preview"]["written"].get<int>());
 }
 
-// Attitude datagrams stamped 10 s ahead and GGAs an hour ahead, twice a second among good ones:
-// rejected and counted, and the meta stays fresh (before, the future sample opened a gap in the
-// meta feed that made every frame's meta invalid until its time came).
+// Meta stamped 10 s and an hour ahead, twice a second among good samples: rejected and counted, and
+// the meta stays fresh (before, the future sample opened a gap in the meta feed that made every
+// frame's meta invalid until its time came).
 TEST_F(LiveCamera, FutureDatedMetaIsRejectedAndDoesNotHideTheGoodSamples) {
   const int nmea_port = 20000 + static_cast<int>(::getpid() % 20000);
   const int att_port = nmea_port + 1;
@@ -180,29 +186,12 @@ TEST_F(LiveCamera, FutureDatedMetaIsRejectedAndDoesNotHideTheGoodSamples) {
   std::atomic<bool> stop{false};
   std::thread sender([&] {
     for (int k = 0; !stop; ++k) {
-      const auto now = std::chrono::system_clock::now();
-      const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(now.time_since_epoch());
-      const std::time_t t = std::chrono::system_clock::to_time_t(now);
-      std::tm tm{};
-      ::gmtime_r(&t, &tm);
-      const int cs = static_cast<int>((ns.count() / 10'000'000) % 100);
-      if (k % 10 == 5) {  // twice a second, from before the daemon is up to its end
-        send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " +
-                               std::to_string(ns.count() + 10'000'000'000) +
-                               ", \"roll_deg\": 0.0, \"pitch_deg\": 2.0, \"yaw_deg\": 180.0}");
-        char ahead[128];
-        std::snprintf(ahead, sizeof ahead,
-                      "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
-                      (tm.tm_hour + 1) % 24, tm.tm_min, tm.tm_sec, cs);
-        send_udp(nmea_port, nmea(ahead));
+      // Twice a second, from before the daemon is up to its end: samples 10 s and 1 h ahead.
+      if (k % 10 == 5) {
+        send_meta_now(nmea_port, att_port, 10'000'000'000);
+        send_meta_now(nmea_port, att_port, 3'600'000'000'000);
       }
-      char gga[128];
-      std::snprintf(gga, sizeof gga,
-                    "GPGGA,%02d%02d%02d.%02d,4657.000,N,00727.000,E,1,12,0.8,3000.0,M,48.5,M,,",
-                    tm.tm_hour, tm.tm_min, tm.tm_sec, cs);
-      send_udp(nmea_port, nmea(gga));
-      send_udp(att_port, "{\"type\": \"attitude\", \"utc_ns\": " + std::to_string(ns.count()) +
-                             ", \"roll_deg\": 0.0, \"pitch_deg\": 2.0, \"yaw_deg\": 180.0}");
+      send_meta_now(nmea_port, att_port);
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
     }
   });
@@ -215,7 +204,7 @@ TEST_F(LiveCamera, FutureDatedMetaIsRejectedAndDoesNotHideTheGoodSamples) {
   SCOPED_TRACE(s.dump(2));
   EXPECT_GT(s["meta"]["nav_samples"].get<int>(), 0);
   EXPECT_GT(s["meta"]["attitude_samples"].get<int>(), 0);
-  EXPECT_GE(s["meta"]["rejected_future"].get<int>(), 2);
+  EXPECT_GE(s["meta"]["rejected_future"].get<int>(), 4);
   EXPECT_EQ(s["meta"]["rejected_future"], s["meta"]["rejected"]);
   EXPECT_TRUE(s["meta_fresh"].get<bool>()) << "a future-dated sample hid the good ones";
 }
