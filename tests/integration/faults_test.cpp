@@ -14,6 +14,7 @@
 #include <unistd.h>
 #include <zlib.h>
 
+#include <cerrno>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -489,10 +490,16 @@ TEST_F(Faults, IdleHttpClientsDoNotBlockTheStatusEndpoint) {
   char buf[4096];
   for (ssize_t n; (n = ::recv(fd, buf, sizeof buf, 0)) > 0;) reply.append(buf, n);
   ::close(fd);
+  // An idle client is disconnected by the server's read timeout, not held for as long as it
+  // trickles (recv returns 0 or a reset once the server closed; -1 with EAGAIN if it never did).
+  ::setsockopt(idle.front(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
+  const ssize_t got = ::recv(idle.front(), buf, sizeof buf, 0);
+  const bool closed_by_server = got >= 0 || errno == ECONNRESET;
   for (int f : idle) ::close(f);
   ::kill(pid, SIGTERM);
   int status = 0;
   ::waitpid(pid, &status, 0);
+  EXPECT_TRUE(closed_by_server) << "an idle half-sent request kept its connection";
   EXPECT_EQ(reply.rfind("HTTP/1.1 200", 0), 0u) << reply;
   EXPECT_NE(reply.find("\"state\""), std::string::npos) << reply;
 }
