@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <cstring>
 #include <fstream>
+#include <istream>
 #include <iterator>
+#include <optional>
 #include <vector>
 
 namespace aotrack::sequence {
@@ -107,35 +109,56 @@ core::Result<PnmParse> parse_pnm(const std::vector<unsigned char>& b, const std:
   return r;
 }
 
-core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& b, const std::string& f) {
-  const bool le = b[0] == 'I';
-  auto u16 = [&](std::size_t o) -> std::uint32_t {
-    return le ? (b[o] | (b[o + 1] << 8)) : be16(b.data() + o);
+// The first directory (IFD) gives the size. Writers often put it after the image data (libtiff
+// does), so it is read from the file where it is, not from the first bytes.
+core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& head, std::istream& in,
+                                     std::uintmax_t file_size, const std::string& f) {
+  if (head.size() < 8) return core::Error{f + ": truncated TIFF header"};
+  const bool le = head[0] == 'I';
+  auto u16 = [le](const unsigned char* p) -> std::uint32_t {
+    return le ? (p[0] | (p[1] << 8)) : be16(p);
   };
-  auto u32 = [&](std::size_t o) -> std::uint32_t {
-    return le ? (std::uint32_t{b[o]} | (std::uint32_t{b[o + 1]} << 8) |
-                 (std::uint32_t{b[o + 2]} << 16) | (std::uint32_t{b[o + 3]} << 24))
-              : be32(b.data() + o);
+  auto u32 = [le](const unsigned char* p) -> std::uint32_t {
+    return le ? (std::uint32_t{p[0]} | (std::uint32_t{p[1]} << 8) | (std::uint32_t{p[2]} << 16) |
+                 (std::uint32_t{p[3]} << 24))
+              : be32(p);
   };
-  if (b.size() < 8) return core::Error{f + ": truncated TIFF header"};
-  // 64-bit offsets: a directory offset near 2^32 must not wrap around into the buffer.
-  const std::uint64_t ifd = u32(4);
-  if (ifd < 8 || ifd + 2 > b.size()) {
+  // 64-bit offsets: a directory offset near 2^32 must not wrap around.
+  const std::uint64_t ifd = u32(head.data() + 4);
+  if (ifd < 8 || ifd + 2 > file_size) {
     return core::Error{f + ": TIFF directory at byte " + std::to_string(ifd) +
-                       " is outside the first " + std::to_string(b.size()) + " bytes"};
+                       " is outside the file (" + std::to_string(file_size) + " bytes)"};
   }
-  const std::uint64_t n = u16(ifd);
-  if (ifd + 2 + 12 * n > b.size()) return core::Error{f + ": truncated TIFF directory"};
+  auto read_at = [&](std::uint64_t offset,
+                     std::uint64_t n) -> std::optional<std::vector<unsigned char>> {
+    if (offset + n > file_size) return std::nullopt;
+    if (offset + n <= head.size()) {
+      return std::vector<unsigned char>(head.begin() + static_cast<std::ptrdiff_t>(offset),
+                                        head.begin() + static_cast<std::ptrdiff_t>(offset + n));
+    }
+    std::vector<unsigned char> out(static_cast<std::size_t>(n));
+    in.clear();
+    in.seekg(static_cast<std::streamoff>(offset));
+    in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(n));
+    if (!in) return std::nullopt;
+    return out;
+  };
+  const auto count = read_at(ifd, 2);
+  if (!count) return core::Error{f + ": truncated TIFF directory"};
+  const std::uint64_t n = u16(count->data());
+  const auto dir = read_at(ifd + 2, 12 * n);
+  if (!dir) return core::Error{f + ": truncated TIFF directory"};
   ImageHeader h;
   h.format = "tiff";
   for (std::uint64_t k = 0; k < n; ++k) {
-    const std::size_t e = ifd + 2 + 12 * k;
-    const std::uint32_t tag = u16(e), type = u16(e + 2);
+    const unsigned char* e = dir->data() + 12 * k;
+    const std::uint32_t tag = u16(e), type = u16(e + 2), values = u32(e + 4);
     const std::uint32_t value = type == 3 ? u16(e + 8) : u32(e + 8);  // SHORT or LONG
     if (tag == 256) h.width = static_cast<int>(std::min<std::uint32_t>(value, 0x7fffffff));
     if (tag == 257) h.height = static_cast<int>(std::min<std::uint32_t>(value, 0x7fffffff));
-    if (tag == 258 && type == 3) h.bits = static_cast<int>(value);  // first sample's
-    if (tag == 277) h.channels = static_cast<int>(value);
+    // BitsPerSample: in the entry itself for one or two samples (SHORT), else at an offset.
+    if (tag == 258 && type == 3 && values <= 2) h.bits = static_cast<int>(value);
+    if (tag == 277 && type == 3) h.channels = static_cast<int>(value);
   }
   if (h.width <= 0 || h.height <= 0) {
     return core::Error{f + ": TIFF directory has no image width or length"};
@@ -202,7 +225,10 @@ core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem
   }
   if (b.size() >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
                         (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42))) {
-    auto h = parse_tiff(b, f);
+    std::error_code size_ec;
+    const std::uintmax_t size = std::filesystem::file_size(file, size_ec);
+    if (size_ec) return core::Error{f + ": " + size_ec.message()};
+    auto h = parse_tiff(b, in, size, f);
     if (!h) return h.error();
     return std::optional<ImageHeader>(*h);
   }

@@ -52,6 +52,21 @@ TEST(ImageHeader, ReadsSizeChannelsAndDepthOfEachFormatWithoutDecoding) {
   }
 }
 
+// libtiff writes the directory after the image data: for a frame of megabytes it lies far
+// beyond the first bytes, and is read where it is.
+TEST(ImageHeader, ReadsATiffWhoseDirectoryFollowsTheData) {
+  const fs::path p = temp("large.tiff");
+  ASSERT_TRUE(cv::imwrite(p.string(), cv::Mat(1200, 1600, CV_8UC1, cv::Scalar(90)),
+                          {cv::IMWRITE_TIFF_COMPRESSION, 1}));
+  ASSERT_GT(fs::file_size(p), 1'000'000u);
+  auto h = read_image_header(p);
+  ASSERT_TRUE(h) << h.error().message;
+  ASSERT_TRUE(*h);
+  EXPECT_EQ((*h)->width, 1600);
+  EXPECT_EQ((*h)->height, 1200);
+  EXPECT_TRUE(read_frame_image(p, FrameDepth::k8, cv::Size(1600, 1200)));
+}
+
 TEST(ImageHeader, BrokenFilesAreErrorsNamingTheFile) {
   const fs::path png = temp("whole.png");
   ASSERT_TRUE(cv::imwrite(png.string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(7))));
