@@ -24,6 +24,33 @@ std::uint16_t be16(const unsigned char* p) {
   return static_cast<std::uint16_t>((p[0] << 8) | p[1]);
 }
 
+// Bytes of the file at any offset: from the first bytes already read when they hold them, else
+// read where they are (a TIFF's directory or a JPEG's frame header may lie far into the file).
+class FileView {
+ public:
+  FileView(const std::vector<unsigned char>& head, std::istream& in, std::uintmax_t size)
+      : head_(head), in_(in), size_(size) {}
+  std::uintmax_t size() const { return size_; }
+  std::optional<std::vector<unsigned char>> at(std::uint64_t offset, std::uint64_t n) const {
+    if (offset > size_ || n > size_ - offset) return std::nullopt;
+    if (offset + n <= head_.size()) {
+      return std::vector<unsigned char>(head_.begin() + static_cast<std::ptrdiff_t>(offset),
+                                        head_.begin() + static_cast<std::ptrdiff_t>(offset + n));
+    }
+    std::vector<unsigned char> out(static_cast<std::size_t>(n));
+    in_.clear();
+    in_.seekg(static_cast<std::streamoff>(offset));
+    in_.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(n));
+    if (!in_) return std::nullopt;
+    return out;
+  }
+
+ private:
+  const std::vector<unsigned char>& head_;
+  std::istream& in_;
+  std::uintmax_t size_;
+};
+
 core::Result<ImageHeader> parse_png(const std::vector<unsigned char>& b, const std::string& f) {
   // Signature (8), IHDR length (4), "IHDR", width, height, bit depth, colour type.
   if (b.size() < 26 || std::memcmp(b.data() + 12, "IHDR", 4) != 0) {
@@ -111,8 +138,9 @@ core::Result<PnmParse> parse_pnm(const std::vector<unsigned char>& b, const std:
 
 // The first directory (IFD) gives the size. Writers often put it after the image data (libtiff
 // does), so it is read from the file where it is, not from the first bytes.
-core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& head, std::istream& in,
-                                     std::uintmax_t file_size, const std::string& f) {
+core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& head, const FileView& file,
+                                     const std::string& f) {
+  const std::uintmax_t file_size = file.size();
   if (head.size() < 8) return core::Error{f + ": truncated TIFF header"};
   const bool le = head[0] == 'I';
   auto u16 = [le](const unsigned char* p) -> std::uint32_t {
@@ -129,24 +157,10 @@ core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& head, std
     return core::Error{f + ": TIFF directory at byte " + std::to_string(ifd) +
                        " is outside the file (" + std::to_string(file_size) + " bytes)"};
   }
-  auto read_at = [&](std::uint64_t offset,
-                     std::uint64_t n) -> std::optional<std::vector<unsigned char>> {
-    if (offset + n > file_size) return std::nullopt;
-    if (offset + n <= head.size()) {
-      return std::vector<unsigned char>(head.begin() + static_cast<std::ptrdiff_t>(offset),
-                                        head.begin() + static_cast<std::ptrdiff_t>(offset + n));
-    }
-    std::vector<unsigned char> out(static_cast<std::size_t>(n));
-    in.clear();
-    in.seekg(static_cast<std::streamoff>(offset));
-    in.read(reinterpret_cast<char*>(out.data()), static_cast<std::streamsize>(n));
-    if (!in) return std::nullopt;
-    return out;
-  };
-  const auto count = read_at(ifd, 2);
+  const auto count = file.at(ifd, 2);
   if (!count) return core::Error{f + ": truncated TIFF directory"};
   const std::uint64_t n = u16(count->data());
-  const auto dir = read_at(ifd + 2, 12 * n);
+  const auto dir = file.at(ifd + 2, 12 * n);
   if (!dir) return core::Error{f + ": truncated TIFF directory"};
   ImageHeader h;
   h.format = "tiff";
@@ -166,26 +180,32 @@ core::Result<ImageHeader> parse_tiff(const std::vector<unsigned char>& head, std
   return h;
 }
 
-core::Result<ImageHeader> parse_jpeg(const std::vector<unsigned char>& b, const std::string& f) {
-  std::size_t i = 2;
-  while (i + 4 <= b.size()) {
-    if (b[i] != 0xFF)
+// Segments from the start of image to the first frame header (SOFn), skipped by their lengths.
+core::Result<ImageHeader> parse_jpeg(const FileView& file, const std::string& f) {
+  std::uint64_t i = 2;
+  for (int segments = 0; segments < 100000; ++segments) {
+    const auto m4 = file.at(i, 4);
+    if (!m4) break;
+    const unsigned char* p = m4->data();
+    if (p[0] != 0xFF)
       return core::Error{f + ": malformed JPEG marker at byte " + std::to_string(i)};
-    const unsigned char m = b[i + 1];
+    const unsigned char m = p[1];
     if (m == 0xFF) {  // fill byte
       ++i;
       continue;
     }
-    const std::size_t len = be16(b.data() + i + 2);
+    const std::uint64_t len = be16(p + 2);
     const bool sof = m >= 0xC0 && m <= 0xCF && m != 0xC4 && m != 0xC8 && m != 0xCC;
     if (sof) {
-      if (i + 10 > b.size()) break;
+      const auto sf = file.at(i, 10);
+      if (!sf) break;
+      const unsigned char* q = sf->data();
       ImageHeader h;
       h.format = "jpeg";
-      h.bits = b[i + 4];
-      h.height = be16(b.data() + i + 5);
-      h.width = be16(b.data() + i + 7);
-      h.channels = b[i + 9];
+      h.bits = q[4];
+      h.height = be16(q + 5);
+      h.width = be16(q + 7);
+      h.channels = q[9];
       if (h.width == 0 || h.height == 0) {
         return core::Error{f + ": JPEG header declares a " + std::to_string(h.width) + "x" +
                            std::to_string(h.height) + " image"};
@@ -195,8 +215,8 @@ core::Result<ImageHeader> parse_jpeg(const std::vector<unsigned char>& b, const 
     if (len < 2) return core::Error{f + ": malformed JPEG segment at byte " + std::to_string(i)};
     i += 2 + len;
   }
-  return core::Error{f + ": truncated JPEG (no frame header in the first " +
-                     std::to_string(b.size()) + " bytes)"};
+  return core::Error{f + ": truncated JPEG (no frame header before byte " + std::to_string(i) +
+                     ")"};
 }
 
 }  // namespace
@@ -211,6 +231,10 @@ core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem
   in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
   b.resize(static_cast<std::size_t>(in.gcount()));
   if (b.empty()) return core::Error{f + ": empty file (0 bytes)"};
+  std::error_code size_ec;
+  const std::uintmax_t size = std::filesystem::file_size(file, size_ec);
+  if (size_ec) return core::Error{f + ": " + size_ec.message()};
+  const FileView view(b, in, size);
   static constexpr std::array<unsigned char, 8> kPng = {0x89, 'P',  'N',  'G',
                                                         0x0D, 0x0A, 0x1A, 0x0A};
   if (b.size() >= 8 && std::memcmp(b.data(), kPng.data(), 8) == 0) {
@@ -225,15 +249,12 @@ core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem
   }
   if (b.size() >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
                         (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42))) {
-    std::error_code size_ec;
-    const std::uintmax_t size = std::filesystem::file_size(file, size_ec);
-    if (size_ec) return core::Error{f + ": " + size_ec.message()};
-    auto h = parse_tiff(b, in, size, f);
+    auto h = parse_tiff(b, view, f);
     if (!h) return h.error();
     return std::optional<ImageHeader>(*h);
   }
   if (b.size() >= 3 && b[0] == 0xFF && b[1] == 0xD8 && b[2] == 0xFF) {
-    auto h = parse_jpeg(b, f);
+    auto h = parse_jpeg(view, f);
     if (!h) return h.error();
     return std::optional<ImageHeader>(*h);
   }

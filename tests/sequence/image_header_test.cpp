@@ -67,6 +67,28 @@ TEST(ImageHeader, ReadsATiffWhoseDirectoryFollowsTheData) {
   EXPECT_TRUE(read_frame_image(p, FrameDepth::k8, cv::Size(1600, 1200)));
 }
 
+// Metadata segments (EXIF, ICC, XMP) before a JPEG's frame header may take more than the first
+// 64 KB: the segments are walked by their lengths through the file.
+TEST(ImageHeader, ReadsAJpegWhoseFrameHeaderFollowsLargeMetadata) {
+  const fs::path plain = temp("plain.jpg");
+  ASSERT_TRUE(cv::imwrite(plain.string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(90))));
+  const std::string bytes = slurp(plain);
+  std::string app;  // two APP1 segments of 60000 bytes of payload each
+  for (int k = 0; k < 2; ++k) {
+    const int len = 60000 + 2;
+    app += std::string{'\xFF', '\xE1', static_cast<char>(len >> 8), static_cast<char>(len & 0xFF)};
+    app += std::string(60000, 'm');
+  }
+  const fs::path p = temp("metadata.jpg");
+  spit(p, bytes.substr(0, 2) + app + bytes.substr(2));
+  auto h = read_image_header(p);
+  ASSERT_TRUE(h) << h.error().message;
+  ASSERT_TRUE(*h);
+  EXPECT_EQ((*h)->width, 64);
+  EXPECT_EQ((*h)->height, 48);
+  EXPECT_TRUE(read_frame_image(p, FrameDepth::k8, cv::Size(64, 48)));
+}
+
 TEST(ImageHeader, BrokenFilesAreErrorsNamingTheFile) {
   const fs::path png = temp("whole.png");
   ASSERT_TRUE(cv::imwrite(png.string(), cv::Mat(48, 64, CV_8UC1, cv::Scalar(7))));
