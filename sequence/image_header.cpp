@@ -14,7 +14,12 @@
 namespace aotrack::sequence {
 namespace {
 
-constexpr std::size_t kHeadBytes = 64 * 1024;  // enough for every header parsed here
+// Read first: a PNG's header is in its first 33 bytes; a TIFF's directory and a JPEG's frame
+// header are read where they lie (FileView), a PNM header with its comments from up to
+// kPnmHeaderBytes. The PNG's closing IEND is looked for in the last kTailBytes.
+constexpr std::size_t kHeadBytes = 4 * 1024;
+constexpr std::size_t kPnmHeaderBytes = 64 * 1024;
+constexpr std::size_t kTailBytes = 16 * 1024;
 
 std::uint32_t be32(const unsigned char* p) {
   return (std::uint32_t{p[0]} << 24) | (std::uint32_t{p[1]} << 16) | (std::uint32_t{p[2]} << 8) |
@@ -243,7 +248,9 @@ core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem
     return std::optional<ImageHeader>(*h);
   }
   if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6') {
-    auto r = parse_pnm(b, f);
+    const auto pnm = view.at(0, std::min<std::uintmax_t>(size, kPnmHeaderBytes));
+    if (!pnm) return core::Error{f + ": read error"};
+    auto r = parse_pnm(*pnm, f);
     if (!r) return r.error();
     return std::optional<ImageHeader>(r->h);
   }
@@ -270,10 +277,10 @@ core::Status check_image_complete(const std::filesystem::path& file, const Image
   if (!in) return core::Error{f + ": cannot open for reading"};
   if (h.format == "png") {
     // The IEND chunk closes the file; some writers append bytes after it, which decoders
-    // ignore, so it is looked for in the last kHeadBytes rather than at the very end.
+    // ignore, so it is looked for in the last kTailBytes rather than at the very end.
     static constexpr unsigned char kIend[12] = {0,   0,   0,    0,    'I',  'E',
                                                 'N', 'D', 0xAE, 0x42, 0x60, 0x82};
-    const std::uintmax_t n = std::min<std::uintmax_t>(size, kHeadBytes);
+    const std::uintmax_t n = std::min<std::uintmax_t>(size, kTailBytes);
     std::vector<unsigned char> tail(static_cast<std::size_t>(n));
     in.seekg(static_cast<std::streamoff>(size - n));
     in.read(reinterpret_cast<char*>(tail.data()), static_cast<std::streamsize>(n));
@@ -286,7 +293,7 @@ core::Status check_image_complete(const std::filesystem::path& file, const Image
     return core::ok_status();
   }
   if (h.format == "pnm") {
-    std::vector<unsigned char> b(kHeadBytes);
+    std::vector<unsigned char> b(kPnmHeaderBytes);
     in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
     b.resize(static_cast<std::size_t>(in.gcount()));
     if (b.size() < 2 || (b[1] != '5' && b[1] != '6')) return core::ok_status();  // ASCII: free form
