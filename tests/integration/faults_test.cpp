@@ -246,10 +246,12 @@ TEST_F(Faults, TracksToAFullDiskFailTheRunAndAreCounted) {
 TEST_F(Faults, TracksToAClosedPipeFailTheRun) {
   const fs::path seq = simulate(2.0, "640x480");
   const fs::path rc = dir_ / "rc";
-  run_command("(" + kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +
-              " --source replay:" + seq.string() + " --speed max --tracks - --summary-json " +
-              (dir_ / "summary.json").string() + " 2>" + (dir_ / "err.txt").string() +
-              "; echo $? > " + rc.string() + ") | head -n 1 > /dev/null");
+  run_command(
+      "(" + kBin + " run --config " + (kSrc / "config/aotrack.yaml").string() +
+      " --source replay:" + seq.string() + " --speed max --tracks - --summary-json " +
+      (dir_ / "summary.json").string() + " 2>" + (dir_ / "err.txt").string() + "; echo $? > " +
+      rc.string() +
+      ") | true");  // the reader is gone before the daemon's first line (start-up takes longer)
   const std::string err = slurp(dir_ / "err.txt");
   EXPECT_EQ(std::stoi(slurp(rc)), 1) << err;
   EXPECT_NE(err.find("stdout: Broken pipe"), std::string::npos) << err;
