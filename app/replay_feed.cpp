@@ -33,16 +33,13 @@ FeedResult feed_replay(FeedContext& ctx, const sequence::LoadedSequence& seq,
     ctx.service_tick();
     // Waits in slices, so that a long gap in the recorded times neither holds off a stop (the
     // stop signal wakes the wait) nor starves the SIGHUP reload and the systemd watchdog.
-    const core::UtcNs wall = pacer.wall_for(e.recorded_utc);
-    if (opt.speed > 0) {
-      while (ctx.clock.now() < wall && !ctx.stop_requested()) {
-        sleeper.sleep_until(std::min(wall, ctx.clock.now() + kServiceSliceNs));
-        ctx.service_tick();
-      }
-      if (ctx.stop_requested()) {
-        res.stopped_early = true;
-        break;
-      }
+    const core::UtcNs wall = pacer.wait_until(e.recorded_utc, kServiceSliceNs, [&] {
+      ctx.service_tick();
+      return !ctx.stop_requested();
+    });
+    if (ctx.stop_requested()) {
+      res.stopped_early = true;
+      break;
     }
     switch (e.kind) {
       case sequence::ReplayEvent::Kind::kNav:

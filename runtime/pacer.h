@@ -2,7 +2,9 @@
 // Replay pacing: maps recorded times onto the wall clock at a speed factor and waits until each
 // is due. Waiting goes through a Sleeper so tests advance a core::ManualClock instead of sleeping.
 
+#include <algorithm>
 #include <cstdint>
+#include <functional>
 
 #include "core/clock.h"
 #include "runtime/stop_signal.h"
@@ -56,10 +58,21 @@ class Pacer {
     return wall_t0_ +
            static_cast<core::UtcNs>(static_cast<double>(recorded - recorded_t0_) / speed_);
   }
-  // Waits until recorded time t is due and returns that wall time.
-  core::UtcNs wait_until(core::UtcNs recorded) {
+  // Waits until recorded time t is due and returns that wall time. With `between`, the wait is
+  // cut into slices of at most `slice_ns`, and `between` runs after each (a long gap in the
+  // recorded times must not starve a service loop); it returns false to stop waiting early.
+  core::UtcNs wait_until(core::UtcNs recorded, core::UtcNs slice_ns = 0,
+                         const std::function<bool()>& between = {}) {
     const core::UtcNs w = wall_for(recorded);
-    if (speed_ > 0) sleeper_.sleep_until(w);
+    if (speed_ <= 0) return w;
+    if (!between || slice_ns <= 0) {
+      sleeper_.sleep_until(w);
+      return w;
+    }
+    while (clock_.now() < w) {
+      sleeper_.sleep_until(std::min(w, clock_.now() + slice_ns));
+      if (!between()) break;
+    }
     return w;
   }
   double speed() const { return speed_; }

@@ -44,6 +44,22 @@ TEST(RealSleeper, ReturnsAtOnceForAPastTime) {
   EXPECT_GE(clock.now(), t);
 }
 
+// A long wait is cut into slices with the caller's work between them, and the caller can end it.
+TEST(Pacer, SlicedWaitRunsBetweenSlicesAndStopsWhenAsked) {
+  core::ManualClock clock(0);
+  ManualSleeper sleeper(clock);
+  Pacer p(clock, sleeper, 1.0);
+  p.start(0);
+  int ticks = 0;
+  EXPECT_EQ(p.wait_until(2'100 * kMs, 500 * kMs, [&] { return ++ticks > 0; }), 2'100 * kMs);
+  EXPECT_EQ(ticks, 5);  // 500, 1000, 1500, 2000, 2100 ms
+  EXPECT_EQ(clock.now(), 2'100 * kMs);
+  ticks = 0;
+  p.wait_until(10'000 * kMs, 500 * kMs, [&] { return ++ticks < 3; });
+  EXPECT_EQ(ticks, 3);
+  EXPECT_EQ(clock.now(), 3'600 * kMs);  // stopped after the third slice
+}
+
 // A wait for a day ends as soon as a stop is requested from another thread (the replay across a
 // 24 h gap in the frame times, interrupted by SIGTERM). Were the wake-up lost, the test would hang
 // until ctest's timeout.
