@@ -341,10 +341,12 @@ ServiceStatus Daemon::service_status() const {
   s.meta_fresh = last_meta_valid_.load();
   s.dtm_available = chain_->dtm() != nullptr;
   // Tiles that failed to read answer as "no terrain": the horizon there is the ellipsoid's.
-  if (const auto& dtm = chain_->dtm(); dtm && dtm->cache_stats().read_errors > 0) {
-    s.dtm_available = false;
-    s.faults.push_back("DTM read errors (" + std::to_string(dtm->cache_stats().read_errors) +
-                       " tiles; ellipsoid horizon there): " + dtm->last_error());
+  if (const auto& dtm = chain_->dtm()) {
+    if (const std::uint64_t errors = dtm->cache_stats().read_errors; errors > 0) {
+      s.dtm_available = false;
+      s.faults.push_back("DTM read errors (" + std::to_string(errors) +
+                         " tiles; ellipsoid horizon there): " + dtm->last_error());
+    }
   }
   if (const int m = last_flare_method_.load(); m >= 0) {
     s.flare_method = std::string(flare::method_name(static_cast<flare::FlareMethod>(m)));

@@ -95,16 +95,11 @@ core::Result<ImageHeader> parse_png(const std::vector<unsigned char>& b, const s
 
 // PNM: magic, then width, height and (but for P1/P4) maxval, separated by whitespace and
 // '#' comments, then one whitespace byte before binary data.
-struct PnmParse {
+core::Result<ImageHeader> parse_pnm(const std::vector<unsigned char>& b, const std::string& f) {
   ImageHeader h;
-  std::size_t data_offset = 0;
-  int maxval = 1;
-};
-core::Result<PnmParse> parse_pnm(const std::vector<unsigned char>& b, const std::string& f) {
-  PnmParse r;
   const char kind = static_cast<char>(b[1]);
-  r.h.format = "pnm";
-  r.h.channels = (kind == '3' || kind == '6') ? 3 : 1;
+  h.format = "pnm";
+  h.channels = (kind == '3' || kind == '6') ? 3 : 1;
   std::size_t i = 2;
   const int fields = (kind == '1' || kind == '4') ? 2 : 3;
   long v[3] = {0, 0, 1};
@@ -133,12 +128,12 @@ core::Result<PnmParse> parse_pnm(const std::vector<unsigned char>& b, const std:
     return core::Error{f + ": PNM header declares " + std::to_string(v[0]) + "x" +
                        std::to_string(v[1]) + " with maxval " + std::to_string(v[2])};
   }
-  r.h.width = static_cast<int>(v[0]);
-  r.h.height = static_cast<int>(v[1]);
-  r.maxval = static_cast<int>(v[2]);
-  r.h.bits = r.maxval > 255 ? 16 : 8;
-  r.data_offset = i + 1;  // the single whitespace byte after the last field
-  return r;
+  h.width = static_cast<int>(v[0]);
+  h.height = static_cast<int>(v[1]);
+  h.bits = v[2] > 255 ? 16 : 8;
+  // Binary (P5, P6): the pixels start after the single whitespace byte after the last field.
+  if (kind == '5' || kind == '6') h.pixel_offset = i + 1;
+  return h;
 }
 
 // The first directory (IFD) gives the size. Writers often put it after the image data (libtiff
@@ -250,9 +245,9 @@ core::Result<std::optional<ImageHeader>> read_image_header(const std::filesystem
   if (b.size() >= 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6') {
     const auto pnm = view.at(0, std::min<std::uintmax_t>(size, kPnmHeaderBytes));
     if (!pnm) return core::Error{f + ": read error"};
-    auto r = parse_pnm(*pnm, f);
-    if (!r) return r.error();
-    return std::optional<ImageHeader>(r->h);
+    auto h = parse_pnm(*pnm, f);
+    if (!h) return h.error();
+    return std::optional<ImageHeader>(*h);
   }
   if (b.size() >= 4 && ((b[0] == 'I' && b[1] == 'I' && b[2] == 42 && b[3] == 0) ||
                         (b[0] == 'M' && b[1] == 'M' && b[2] == 0 && b[3] == 42))) {
@@ -273,9 +268,9 @@ core::Status check_image_complete(const std::filesystem::path& file, const Image
   std::error_code ec;
   const std::uintmax_t size = std::filesystem::file_size(file, ec);
   if (ec) return core::Error{f + ": " + ec.message()};
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return core::Error{f + ": cannot open for reading"};
   if (h.format == "png") {
+    std::ifstream in(file, std::ios::binary);
+    if (!in) return core::Error{f + ": cannot open for reading"};
     // The IEND chunk closes the file; some writers append bytes after it, which decoders
     // ignore, so it is looked for in the last kTailBytes rather than at the very end.
     static constexpr unsigned char kIend[12] = {0,   0,   0,    0,    'I',  'E',
@@ -292,14 +287,8 @@ core::Status check_image_complete(const std::filesystem::path& file, const Image
     }
     return core::ok_status();
   }
-  if (h.format == "pnm") {
-    std::vector<unsigned char> b(kPnmHeaderBytes);
-    in.read(reinterpret_cast<char*>(b.data()), static_cast<std::streamsize>(b.size()));
-    b.resize(static_cast<std::size_t>(in.gcount()));
-    if (b.size() < 2 || (b[1] != '5' && b[1] != '6')) return core::ok_status();  // ASCII: free form
-    auto r = parse_pnm(b, f);
-    if (!r) return r.error();
-    const std::uintmax_t need = r->data_offset + static_cast<std::uintmax_t>(h.width) * h.height *
+  if (h.format == "pnm" && h.pixel_offset > 0) {  // binary; ASCII is free form
+    const std::uintmax_t need = h.pixel_offset + static_cast<std::uintmax_t>(h.width) * h.height *
                                                      h.channels * (h.bits > 8 ? 2 : 1);
     if (size < need) {
       return core::Error{f + ": truncated PNM (" + std::to_string(size) + " bytes, the header's " +

@@ -5,6 +5,7 @@
 // seconds and a gigabyte. PNG, PGM/PPM (binary and ASCII), classic TIFF and JPEG are parsed;
 // other files have no header here (nullopt) and are left to the decoder.
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -17,8 +18,9 @@ namespace aotrack::sequence {
 struct ImageHeader {
   std::string format;  // "png" | "pnm" | "tiff" | "jpeg"
   int width = 0, height = 0;
-  int channels = 0;  // 0 when the header does not say (TIFF without SamplesPerPixel)
-  int bits = 0;      // bits per sample, 0 when not said
+  int channels = 0;                // 0 when the header does not say (TIFF without SamplesPerPixel)
+  int bits = 0;                    // bits per sample, 0 when not said
+  std::uint64_t pixel_offset = 0;  // binary PGM/PPM: where the pixels start; 0 otherwise
 };
 
 // An error for a missing, unreadable or empty file and for a known format whose header is cut
