@@ -29,26 +29,19 @@
 #include <vector>
 
 #include "tests/app/run_command.h"
+#include "tests/file_text.h"
 
 namespace aotrack {
 namespace {
 
 namespace fs = std::filesystem;
 using test::run_command;
+using test::slurp;
+using test::spit;
 
 const std::string kBin = AOTRACK_BINARY;
 const fs::path kSrc = AOTRACK_SOURCE_DIR;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  out << text;
-}
 int count_lines(const fs::path& p) {
   std::ifstream in(p);
   int n = 0;

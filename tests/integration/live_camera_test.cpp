@@ -15,27 +15,23 @@
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
 
 #include "tests/app/run_command.h"
+#include "tests/file_text.h"
 
 namespace aotrack {
 namespace {
 
 namespace fs = std::filesystem;
 using test::run_command;
+using test::slurp;
 
 const std::string kBin = AOTRACK_BINARY;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 // "$<body>*CS\r\n" with the NMEA 0183 XOR checksum.
 std::string nmea(const std::string& body) {
@@ -109,30 +105,37 @@ class LiveCamera : public ::testing::Test {
                        extra);
   }
 
+  // 20 frames from the fake camera at 10 Hz with live meta over UDP on ports of this process's own
+  // (ctest may run other tests at the same time): `send(nmea_port, attitude_port, k)` runs every
+  // 50 ms from before the daemon is up to its end, k counting from 0. Returns the run's output.
+  test::CommandOutput capture_with_meta(const std::function<void(int, int, int)>& send) {
+    const int nmea_port = 20000 + static_cast<int>(::getpid() % 20000);
+    const int att_port = nmea_port + 1;
+    const fs::path cfg = write_config(
+        "  fake_interface: true\n  frame_rate_hz: 10\n  pixel_format: Mono8\n",
+        "meta:\n  bind_address: 127.0.0.1\n  nmea_udp_port: " + std::to_string(nmea_port) +
+            "\n  attitude_udp_port: " + std::to_string(att_port) + "\n  max_age_s: 1.0\n");
+    std::atomic<bool> stop{false};
+    std::thread sender([&] {
+      for (int k = 0; !stop; ++k) {
+        send(nmea_port, att_port, k);
+        std::this_thread::sleep_for(std::chrono::milliseconds(50));
+      }
+    });
+    auto r = run_daemon(cfg, "aravis:Fake_1",
+                        "--max-frames 20 --summary-json " + (dir_ / "summary.json").string());
+    stop = true;
+    sender.join();
+    return r;
+  }
+
   fs::path dir_;
 };
 
 TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
-  // Ports of this process's own (ctest may run other tests at the same time).
-  const int nmea_port = 20000 + static_cast<int>(::getpid() % 20000);
-  const int att_port = nmea_port + 1;
-  const fs::path cfg = write_config(
-      "  fake_interface: true\n  frame_rate_hz: 10\n  pixel_format: Mono8\n",
-      "meta:\n  bind_address: 127.0.0.1\n  nmea_udp_port: " + std::to_string(nmea_port) +
-          "\n  attitude_udp_port: " + std::to_string(att_port) + "\n  max_age_s: 1.0\n");
-
   // The ownship's navigation, sent at 20 Hz while the daemon runs.
-  std::atomic<bool> stop{false};
-  std::thread sender([&] {
-    while (!stop) {
-      send_meta_now(nmea_port, att_port);
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-  });
-  const auto r = run_daemon(cfg, "aravis:Fake_1",
-                            "--max-frames 20 --summary-json " + (dir_ / "summary.json").string());
-  stop = true;
-  sender.join();
+  const auto r = capture_with_meta(
+      [](int nmea_port, int att_port, int) { send_meta_now(nmea_port, att_port); });
   ASSERT_EQ(r.exit_code, 0) << r.err;
 
   const auto s = nlohmann::json::parse(slurp(dir_ / "summary.json"));
@@ -177,28 +180,14 @@ TEST_F(LiveCamera, FakeAravisCameraWithLiveUdpMetaRunsTheWholePipeline) {
 // the meta stays fresh (before, the future sample opened a gap in the meta feed that made every
 // frame's meta invalid until its time came).
 TEST_F(LiveCamera, FutureDatedMetaIsRejectedAndDoesNotHideTheGoodSamples) {
-  const int nmea_port = 20000 + static_cast<int>(::getpid() % 20000);
-  const int att_port = nmea_port + 1;
-  const fs::path cfg = write_config(
-      "  fake_interface: true\n  frame_rate_hz: 10\n  pixel_format: Mono8\n",
-      "meta:\n  bind_address: 127.0.0.1\n  nmea_udp_port: " + std::to_string(nmea_port) +
-          "\n  attitude_udp_port: " + std::to_string(att_port) + "\n  max_age_s: 1.0\n");
-  std::atomic<bool> stop{false};
-  std::thread sender([&] {
-    for (int k = 0; !stop; ++k) {
-      // Twice a second, from before the daemon is up to its end: samples 10 s and 1 h ahead.
-      if (k % 10 == 5) {
-        send_meta_now(nmea_port, att_port, 10'000'000'000);
-        send_meta_now(nmea_port, att_port, 3'600'000'000'000);
-      }
-      send_meta_now(nmea_port, att_port);
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  const auto r = capture_with_meta([](int nmea_port, int att_port, int k) {
+    // Twice a second: samples 10 s and 1 h ahead.
+    if (k % 10 == 5) {
+      send_meta_now(nmea_port, att_port, 10'000'000'000);
+      send_meta_now(nmea_port, att_port, 3'600'000'000'000);
     }
+    send_meta_now(nmea_port, att_port);
   });
-  const auto r = run_daemon(cfg, "aravis:Fake_1",
-                            "--max-frames 20 --summary-json " + (dir_ / "summary.json").string());
-  stop = true;
-  sender.join();
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto s = nlohmann::json::parse(slurp(dir_ / "summary.json"));
   SCOPED_TRACE(s.dump(2));

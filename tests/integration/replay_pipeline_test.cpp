@@ -10,22 +10,17 @@
 #include <sstream>
 
 #include "tests/app/run_command.h"
+#include "tests/file_text.h"
 
 namespace aotrack {
 namespace {
 
 namespace fs = std::filesystem;
 using test::run_command;
+using test::slurp;
 
 const std::string kBin = AOTRACK_BINARY;
 const fs::path kSrc = AOTRACK_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 class ReplayPipeline : public ::testing::Test {
  protected:

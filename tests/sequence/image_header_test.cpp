@@ -8,20 +8,16 @@
 #include <string>
 
 #include "sequence/frame_image.h"
+#include "tests/file_text.h"
 
 namespace aotrack::sequence {
 namespace {
 
 namespace fs = std::filesystem;
+using test::slurp;
+using test::spit;
 
 fs::path temp(const std::string& name) { return fs::path(::testing::TempDir()) / name; }
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return std::string(std::istreambuf_iterator<char>(in), {});
-}
-void spit(const fs::path& p, const std::string& bytes) {
-  std::ofstream(p, std::ios::binary | std::ios::trunc) << bytes;
-}
 
 TEST(ImageHeader, ReadsSizeChannelsAndDepthOfEachFormatWithoutDecoding) {
   const cv::Mat mono(48, 64, CV_8UC1, cv::Scalar(100));
