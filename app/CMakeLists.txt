@@ -22,11 +22,25 @@ target_link_libraries(aotrack_app_commands
   PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_flare aotrack_sim aotrack_capture aotrack_terrain aotrack_eval aotrack_detectors CLI11::CLI11 nlohmann_json::nlohmann_json
   PRIVATE aotrack_warnings)
 
-# The daemon's service plumbing: metrics text, HTTP status, systemd notify.
+# The live page (app/web/), compiled into the binary as string literals.
+set(AOTRACK_WEB_FILES index.html live.js live.css)
+set(AOTRACK_WEB_CPP ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+list(TRANSFORM AOTRACK_WEB_FILES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/web/ OUTPUT_VARIABLE AOTRACK_WEB_PATHS)
+list(JOIN AOTRACK_WEB_FILES "," AOTRACK_WEB_LIST)
+add_custom_command(
+  OUTPUT ${AOTRACK_WEB_CPP}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${AOTRACK_WEB_CPP} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/web
+          -DFILES=${AOTRACK_WEB_LIST} -P ${CMAKE_CURRENT_SOURCE_DIR}/web/embed_assets.cmake
+  VERBATIM
+  DEPENDS ${AOTRACK_WEB_PATHS} ${CMAKE_CURRENT_SOURCE_DIR}/web/embed_assets.cmake
+  COMMENT "Embedding the live page (app/web)")
+
+# The daemon's service plumbing: metrics text, HTTP status and the live page, systemd notify.
 add_library(aotrack_app_service
   metrics_text.cpp
   status_server.cpp
   systemd_notifier.cpp
+  ${AOTRACK_WEB_CPP}
 )
 target_link_libraries(aotrack_app_service
   PUBLIC aotrack_core aotrack_runtime nlohmann_json::nlohmann_json PkgConfig::HTTPLIB PkgConfig::SYSTEMD
@@ -39,7 +53,9 @@ add_library(aotrack_app_daemon
   replay_feed.cpp
   live_feed.cpp
   live_source.cpp
+  preview_drawing.cpp
   preview_writer.cpp
+  live_view.cpp
   track_outputs.cpp
 )
 target_link_libraries(aotrack_app_daemon

@@ -199,9 +199,19 @@ core::Status Daemon::open_meta() {
 core::Status Daemon::open_outputs() {
   if (auto s = outputs_.open(cfg_.outputs); !s) return s;
   if (cfg_.outputs.preview_dir) {
-    preview_ =
-        std::make_unique<PreviewWriter>(*cfg_.outputs.preview_dir, cfg_.outputs.preview_every_n);
+    preview_ = std::make_unique<PreviewWriter>(*cfg_.outputs.preview_dir,
+                                               cfg_.outputs.preview_every_n,
+                                               seq_.description.cameras.front().id);
     if (auto s = preview_->start(); !s) return s;
+  }
+  if (cfg_.status.enabled) {
+    std::vector<std::string> ids;
+    for (const auto& c : seq_.description.cameras) ids.push_back(c.id);
+    live_view_ = std::make_unique<LiveView>(
+        LiveViewConfig{cfg_.status.preview_fps, cfg_.status.preview_width,
+                       cfg_.status.preview_jpeg_quality},
+        std::move(ids));
+    live_view_->start();
   }
   return core::ok_status();
 }
@@ -274,6 +284,7 @@ void Daemon::on_tracks(const pipeline::FrameSet& set, const tracking::TrackerOut
                                      " track datagrams not sent");
   }
   if (preview_) preview_->offer(set, out);
+  if (live_view_) live_view_->offer(set, out);
   std::int64_t active = 0, valid = 0;
   for (const auto& tr : out.tracks) {
     if (tr.status != tracking::TrackStatus::kDeleted) ++active;
@@ -374,7 +385,7 @@ ServiceStatus Daemon::service_status() const {
   }
   if (!chain_->dtm()) {
     s.faults.push_back(dtm_unreadable_ ? chain_->terrain_description()
-                                       : "no DTM: ellipsoid horizon");
+                                       : chain_->terrain_description());
   }
   if (const int a = last_attitude_source_.load(); a >= 0) {
     const auto src = static_cast<tracking::AttitudeSource>(a);
@@ -396,18 +407,32 @@ ServiceStatus Daemon::service_status() const {
   return s;
 }
 
+std::string Daemon::status_text() const {
+  nlohmann::json j = status_json(pipeline_->report(), service_status());
+  j["sequence"] = seq_.description.name;
+  j["source"] = opt_.source_text.empty() ? cfg_.source->location : opt_.source_text;
+  j["live"] = live_ ? true : false;
+  if (!live_) j["speed"] = cfg_.source->speed;
+  if (live_view_) j["view"] = live_view_->status_json();
+  return j.dump(2);
+}
+
 void Daemon::start_status() {
   if (cfg_.status.enabled) {
     server_ = std::make_unique<StatusServer>(
         StatusServerConfig{cfg_.status.bind_address, cfg_.status.port},
         [this] { return prometheus_text(pipeline_->report(), service_status()); },
-        [this] { return status_json(pipeline_->report(), service_status()).dump(2); });
+        [this] { return status_text(); },
+        [this](const std::string& camera) { return live_view_->preview(camera); });
     if (auto p = server_->start(); !p) {
       spdlog::warn("{}; continuing without the status endpoint", p.error().message);
       status_error_ = p.error().message;
       server_.reset();
     } else {
-      spdlog::info("status on http://{}:{}/metrics and /status", cfg_.status.bind_address, *p);
+      const std::string host = cfg_.status.bind_address.find(':') != std::string::npos
+                                   ? "[" + cfg_.status.bind_address + "]"
+                                   : cfg_.status.bind_address;
+      spdlog::info("live view on http://{}:{}/ (status: /status, metrics: /metrics)", host, *p);
     }
   }
   notifier_.ready(live_ ? "capturing from " + camera_->describe()
@@ -480,6 +505,7 @@ const FeedResult& Daemon::serve() {
   pipeline_->drain();
   if (meta_input_) meta_input_->stop();
   if (preview_) preview_->stop();
+  if (live_view_) live_view_->stop();
   if (server_) server_->stop();
   return fed_;
 }

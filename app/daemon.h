@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "app/live_view.h"
 #include "app/metrics_text.h"
 #include "app/preview_writer.h"
 #include "app/rate_limited_log.h"
@@ -81,6 +82,8 @@ class Daemon {
   // Says once per change when the tracker's attitude source changes (none, image-only, IMU).
   void note_attitude_source(std::int64_t frame, tracking::AttitudeSource source);
   ServiceStatus service_status() const;
+  // GET /status: the status, the run's identity and the live page's tracks and cameras.
+  std::string status_text() const;
 
   DaemonOptions opt_;
   const config::DaemonConfig& cfg_;
@@ -98,6 +101,7 @@ class Daemon {
   std::unique_ptr<capture::UdpMetaInput> meta_input_;
   TrackOutputs outputs_;
   std::unique_ptr<PreviewWriter> preview_;
+  std::unique_ptr<LiveView> live_view_;  // the live page's previews and tracks (status enabled)
   std::string status_error_;  // why the status endpoint could not start (set before serving)
   runtime::PipelineConfig pipeline_config_;
   SystemdNotifier notifier_;

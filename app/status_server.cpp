@@ -5,11 +5,16 @@
 #include <cerrno>
 #include <cstring>
 
+#include "app/web_assets.h"
+
 namespace aotrack::app {
 
 StatusServer::StatusServer(StatusServerConfig config, std::function<std::string()> metrics,
-                           std::function<std::string()> status)
-    : cfg_(std::move(config)), metrics_(std::move(metrics)), status_(std::move(status)) {}
+                           std::function<std::string()> status, PreviewSource preview)
+    : cfg_(std::move(config)),
+      metrics_(std::move(metrics)),
+      status_(std::move(status)),
+      preview_(std::move(preview)) {}
 
 StatusServer::~StatusServer() { stop(); }
 
@@ -42,7 +47,27 @@ core::Result<int> StatusServer::start() {
   });
   server_->Get("/status", [this](const httplib::Request&, httplib::Response& res) {
     res.set_content(status_(), "application/json");
+    res.set_header("Cache-Control", "no-store");
   });
+  for (const WebAsset& a : web_assets()) {
+    auto serve = [&a](const httplib::Request&, httplib::Response& res) {
+      res.set_content(a.body.data(), a.body.size(), std::string(a.content_type));
+    };
+    server_->Get(std::string(a.path), serve);
+    if (a.path == "/index.html") server_->Get("/", serve);
+  }
+  server_->Get(R"(/preview/([A-Za-z0-9_.-]{1,64})\.jpg)",
+               [this](const httplib::Request& req, httplib::Response& res) {
+                 const PreviewImage p = preview_ ? preview_(req.matches[1]) : PreviewImage{};
+                 if (!p.jpeg) {
+                   res.status = 404;
+                   res.set_content("no preview for this camera yet\n", "text/plain");
+                   return;
+                 }
+                 res.set_content(*p.jpeg, "image/jpeg");
+                 res.set_header("Cache-Control", "no-store");
+                 res.set_header("X-Frame-Index", std::to_string(p.frame_index));
+               });
   // httplib returns no reason; errno still holds the failed bind()'s or listen()'s.
   errno = 0;
   if (cfg_.port == 0) {

@@ -57,7 +57,10 @@ outputs:
 status:
   enabled: true
   bind_address: 127.0.0.1   # metrics and status stay on the aircraft's own host by default
-  port: 8078
+  port: 8078                # the live page: http://127.0.0.1:8078/ (docs/live-view.md)
+  preview_fps: 4            # the page's annotated previews per camera and second; 0 = none
+  preview_width: 800        # [px]
+  preview_jpeg_quality: 75
 
 log_level: info             # tunable: trace | debug | info | warn | error
 

@@ -214,7 +214,13 @@ core::Result<DaemonConfig> parse_daemon_config(const std::string& text, const st
     }
     AOTRACK_TRY(bind, s.opt_text("bind_address"));
     AOTRACK_TRY(port, s.opt_integer("port", 0, 65535));
+    AOTRACK_TRY(fps, s.opt_number("preview_fps", 0.0, 30.0));
+    AOTRACK_TRY(width, s.opt_integer("preview_width", 160, 4096));
+    AOTRACK_TRY(quality, s.opt_integer("preview_jpeg_quality", 10, 100));
     AOTRACK_CHECK(s.finish());
+    if (fps) c.status.preview_fps = *fps;
+    if (width) c.status.preview_width = static_cast<int>(*width);
+    if (quality) c.status.preview_jpeg_quality = static_cast<int>(*quality);
     if (bind) {
       if (const std::string e = check_ip_literal(*bind); !e.empty()) {
         return s.error("bind_address", e);
@@ -301,7 +307,10 @@ std::string daemon_config_yaml(const DaemonConfig& c) {
     << "preview_every_n" << YAML::Value << c.outputs.preview_every_n << YAML::EndMap;
   e << YAML::Key << "status" << YAML::Value << YAML::BeginMap << YAML::Key << "enabled"
     << YAML::Value << c.status.enabled << YAML::Key << "bind_address" << YAML::Value
-    << c.status.bind_address << YAML::Key << "port" << YAML::Value << c.status.port << YAML::EndMap;
+    << c.status.bind_address << YAML::Key << "port" << YAML::Value << c.status.port << YAML::Key
+    << "preview_fps" << YAML::Value << c.status.preview_fps << YAML::Key << "preview_width"
+    << YAML::Value << c.status.preview_width << YAML::Key << "preview_jpeg_quality" << YAML::Value
+    << c.status.preview_jpeg_quality << YAML::EndMap;
   e << YAML::Key << "log_level" << YAML::Value << c.log_level;
   emit_algorithm_sections(e, c.algorithms);
   e << YAML::EndMap;

@@ -74,6 +74,11 @@ struct StatusConfig {
   bool enabled = true;
   std::string bind_address = "127.0.0.1";
   int port = 8078;
+  // The live page's previews (GET /preview/<camera>.jpg): encoded at most this often per camera
+  // (0: no previews), this wide, at this JPEG quality.
+  double preview_fps = 4.0;
+  int preview_width = 800;
+  int preview_jpeg_quality = 75;
 };
 
 struct DaemonConfig {

@@ -86,6 +86,48 @@ TEST(StatusServer, ServesMetricsAndStatusOnLoopback) {
   server.stop();
 }
 
+TEST(StatusServer, ServesTheLivePageAndEachCamerasLatestPreview) {
+  auto jpeg = std::make_shared<const std::string>("\xFF\xD8 not really a JPEG");
+  StatusServer server(
+      {"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string("{}"); },
+      [jpeg](const std::string& camera) {
+        return camera == "left" ? PreviewImage{jpeg, 40} : PreviewImage{};
+      });
+  auto port = server.start();
+  ASSERT_TRUE(port) << port.error().message;
+  httplib::Client cli("127.0.0.1", *port);
+  auto page = cli.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_NE(page->get_header_value("Content-Type").find("text/html"), std::string::npos);
+  EXPECT_NE(page->body.find("/live.js"), std::string::npos);
+  for (const char* asset : {"/live.js", "/live.css", "/index.html"}) {
+    auto a = cli.Get(asset);
+    ASSERT_TRUE(a) << asset;
+    EXPECT_EQ(a->status, 200) << asset;
+    EXPECT_GT(a->body.size(), 100u) << asset;
+  }
+  auto p = cli.Get("/preview/left.jpg");
+  ASSERT_TRUE(p);
+  EXPECT_EQ(p->status, 200);
+  EXPECT_EQ(p->body, *jpeg);
+  EXPECT_EQ(p->get_header_value("Content-Type"), "image/jpeg");
+  EXPECT_EQ(p->get_header_value("X-Frame-Index"), "40");
+  EXPECT_EQ(cli.Get("/preview/right.jpg")->status, 404);  // no preview yet
+  EXPECT_EQ(cli.Get("/preview/..%2Fetc.jpg")->status, 404);
+  server.stop();
+}
+
+TEST(StatusServer, WithoutAPreviewSourceThePreviewsAreNotFound) {
+  StatusServer server({"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string(); });
+  auto port = server.start();
+  ASSERT_TRUE(port) << port.error().message;
+  httplib::Client cli("127.0.0.1", *port);
+  EXPECT_EQ(cli.Get("/preview/left.jpg")->status, 404);
+  EXPECT_EQ(cli.Get("/")->status, 200);
+  server.stop();
+}
+
 TEST(StatusServer, BindFailureIsAnError) {
   StatusServer a({"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string(); });
   auto port = a.start();
