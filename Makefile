@@ -13,7 +13,7 @@ CMAKE_FLAGS ?=
 all: build
 
 deps:
-	./scripts/install-deps
+	@./scripts/install-deps
 
 $(BUILD_DIR)/CMakeCache.txt: | deps
 	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) $(CMAKE_FLAGS)
@@ -21,15 +21,11 @@ $(BUILD_DIR)/CMakeCache.txt: | deps
 build: deps $(BUILD_DIR)/CMakeCache.txt
 	cmake --build $(BUILD_DIR) -j $(JOBS)
 
-# The demo: the sun and flare line for a built-in flight moment, then a short simulated head-on
-# encounter (rendered once, cached in out/) replayed through the daemon at real-time speed.
-DEMO_SEQ ?= out/demo-sequence
-demo: build
-	./$(BUILD_DIR)/bin/aotrack demo
-	test -f $(DEMO_SEQ)/sequence.yaml || ./$(BUILD_DIR)/bin/aotrack sim \
-	  tests/data/scenarios/short_headon.yaml --out $(DEMO_SEQ) --size 640x480 --camera left --overwrite
-	./$(BUILD_DIR)/bin/aotrack run --config config/aotrack.yaml --source replay:$(DEMO_SEQ) \
-	  --speed realtime --tracks $(DEMO_SEQ)/tracks.jsonl
+# The demo (scripts/demo): a simulated head-on encounter with lens flares, rendered once into
+# out/demo/, replayed through the daemon at real-time speed with its live page on
+# http://127.0.0.1:8078/, then scored; builds quietly first (the log goes to out/demo/build.log).
+demo: deps
+	@MAKE="$(MAKE)" BUILD_DIR=$(BUILD_DIR) ./scripts/demo
 
 test: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j $(TEST_JOBS) --timeout 900

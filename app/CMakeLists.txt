@@ -17,9 +17,11 @@ add_library(aotrack_app_commands
   eval_command.cpp
   detect_command.cpp
   config_command.cpp
+  contact_sheet_command.cpp
 )
 target_link_libraries(aotrack_app_commands
   PUBLIC aotrack_core aotrack_config aotrack_sequence aotrack_flare aotrack_sim aotrack_capture aotrack_terrain aotrack_eval aotrack_detectors CLI11::CLI11 nlohmann_json::nlohmann_json
+         opencv_imgcodecs opencv_imgproc opencv_videoio
   PRIVATE aotrack_warnings)
 
 # The live page (app/web/), compiled into the binary as string literals.

@@ -30,5 +30,6 @@ CommandAction add_skymask_command(CLI::App& app);
 CommandAction add_eval_command(CLI::App& app);
 CommandAction add_run_command(CLI::App& app);
 CommandAction add_config_command(CLI::App& app);
+CommandAction add_contact_sheet_command(CLI::App& app);
 
 }  // namespace aotrack::app

@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   add(&add_eval_command);
   add(&add_run_command);
   add(&add_config_command);
+  add(&add_contact_sheet_command);
 
   try {
     app.parse(argc, argv);

@@ -28,6 +28,9 @@ struct RunArgs {
   std::string tracks;
   std::string camera;
   std::string summary_json;
+  std::string preview_dir;
+  int status_port = -1;  // -1: the file's
+  int preview_every_n = 0;  // 0: the file's
   bool no_flare_filter = false;
   bool sequential = false;
   std::int64_t max_frames = 0;
@@ -67,6 +70,12 @@ std::optional<int> merge_command_line(const RunArgs& a, DaemonOptions& o) {
     cfg.source->speed = *v;
   }
   if (!a.tracks.empty()) cfg.outputs.tracks_file = a.tracks;
+  if (!a.preview_dir.empty()) cfg.outputs.preview_dir = a.preview_dir;
+  if (a.preview_every_n > 0) cfg.outputs.preview_every_n = a.preview_every_n;
+  if (a.status_port >= 0) {
+    cfg.status.enabled = true;
+    cfg.status.port = a.status_port;
+  }
   if (a.no_flare_filter) cfg.lens_flare_filter = false;
   if (a.sequential) cfg.pipeline.sequential = true;
   if (!cfg.source || cfg.source->location.empty()) {
@@ -140,6 +149,15 @@ CommandAction add_run_command(CLI::App& app) {
                   "Stop after this many frames (0 = all; live: frames captured)")
       ->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_option("--summary-json", a->summary_json, "Also write the closing summary here");
+  cmd->add_option("--preview-dir", a->preview_dir,
+                  "Write annotated previews (PNG) here (outputs.preview_dir)");
+  cmd->add_option("--preview-every", a->preview_every_n,
+                  "A preview of every N-th frame (outputs.preview_every_n)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--status-port", a->status_port,
+                  "Serve the live page, /status and /metrics on this port (status.port; 0 = any "
+                  "free port, said in the log)")
+      ->check(CLI::Range(0, 65535));
   cmd->add_flag("--no-flare-filter", a->no_flare_filter, "Run without the lens flare filter");
   cmd->add_flag("--sequential", a->sequential,
                 "Deterministic mode: every stage on the calling thread, in order");
