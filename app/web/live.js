@@ -63,7 +63,7 @@ function renderTracks(tracks) {
     cell(row, fixed(rate, 2));
     cell(row, fixed(t.age_s, 1));
     cell(row, String(t.hits));
-    cell(row, (t.detectors || []).map(d => d === "morphological" ? "morph" : d === "differencing" ? "diff" : d).join("+"));
+    cell(row, (t.detectors || []).map(d => d === "morphological" ? "M" : d === "differencing" ? "D" : d).join("+"));
   }
   body.dataset.trackRows = String(tracks.length);
   const valid = tracks.filter(t => t.valid).length;
