@@ -1,7 +1,9 @@
 #pragma once
 // A worker thread with a one-job mailbox, for work that must stay off the frame path (drawing
 // and encoding previews): offer() never blocks on the work; a job offered while the previous
-// one is still pending or running is refused (the caller counts it), never queued.
+// one is still pending or running is refused (the caller counts it), never queued. The thread
+// runs at background priority (runtime/thread_priority.h): it takes only what the frame path
+// leaves of the cores.
 
 #include <condition_variable>
 #include <functional>
@@ -9,6 +11,8 @@
 #include <optional>
 #include <thread>
 #include <utility>
+
+#include "runtime/thread_priority.h"
 
 namespace aotrack::app {
 
@@ -45,6 +49,7 @@ class LatestJobWorker {
 
  private:
   void loop() {
+    runtime::lower_this_thread_priority();  // best effort: at worst it competes as before
     for (;;) {
       Job j;
       {

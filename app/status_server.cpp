@@ -6,6 +6,7 @@
 #include <cstring>
 
 #include "app/web_assets.h"
+#include "runtime/thread_priority.h"
 
 namespace aotrack::app {
 
@@ -20,6 +21,23 @@ StatusServer::~StatusServer() { stop(); }
 
 namespace {
 constexpr std::size_t kWorkers = 32;
+
+// httplib's pool, its workers at background priority: requests yield the cores to the frames.
+class BackgroundPool : public httplib::TaskQueue {
+ public:
+  explicit BackgroundPool(std::size_t n) : pool_(n) {}
+  void enqueue(std::function<void()> fn) override {
+    pool_.enqueue([fn = std::move(fn)] {
+      runtime::lower_this_thread_priority();  // once per thread in effect: it never lowers back
+      fn();
+    });
+  }
+  void shutdown() override { pool_.shutdown(); }
+
+ private:
+  httplib::ThreadPool pool_;
+};
+
 std::string reason() {
   return errno != 0 ? std::string(std::strerror(errno)) : std::string("address not available");
 }
@@ -34,9 +52,9 @@ core::Result<int> StatusServer::start() {
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
   // Monitoring must answer while other clients idle: each connection has its own worker (a
-  // pool larger than any monitoring setup needs), a read may wait 1 s at most, a kept-alive
+  // pool larger than any monitoring setup needs, at background priority), a read may wait 1 s at most, a kept-alive
   // connection serves a few requests and is closed after 1 s idle, and requests are small.
-  server_->new_task_queue = [] { return new httplib::ThreadPool(kWorkers); };
+  server_->new_task_queue = [] { return new BackgroundPool(kWorkers); };
   server_->set_read_timeout(1, 0);
   server_->set_write_timeout(1, 0);
   server_->set_keep_alive_max_count(4);
@@ -85,6 +103,7 @@ core::Result<int> StatusServer::start() {
   // bind_to_port() already listens: connections queue in the backlog until the accept loop runs.
   listener_done_ = false;
   thread_ = std::thread([this] {
+    runtime::lower_this_thread_priority();
     server_->listen_after_bind();
     listener_done_ = true;
   });

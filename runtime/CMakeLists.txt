@@ -3,6 +3,7 @@
 # runtime's configuration; the one place stage time is measured. Knows nothing of the algorithms.
 add_library(aotrack_runtime
   pacer.cpp
+  thread_priority.cpp
   stop_signal.cpp
   latency_histogram.cpp
   pipeline_config.cpp

@@ -1,3 +1,4 @@
 aotrack_add_test(runtime_latency_histogram_test TSAN SOURCES latency_histogram_test.cpp LIBS aotrack_runtime)
 aotrack_add_test(runtime_frame_pipeline_test TSAN SOURCES frame_pipeline_test.cpp LIBS aotrack_runtime)
 aotrack_add_test(runtime_pacer_test SOURCES pacer_test.cpp LIBS aotrack_runtime)
+aotrack_add_test(runtime_thread_priority_test SOURCES thread_priority_test.cpp LIBS aotrack_runtime)
