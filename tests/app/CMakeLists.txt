@@ -7,6 +7,7 @@ aotrack_add_test(app_flare_cli_test SOURCES flare_cli_test.cpp LIBS nlohmann_jso
 add_dependencies(app_flare_cli_test aotrack)
 aotrack_add_test(app_preview_writer_test SOURCES preview_writer_test.cpp LIBS aotrack_app_daemon)
 aotrack_add_test(app_preview_drawing_test SOURCES preview_drawing_test.cpp LIBS aotrack_app_daemon)
+aotrack_add_test(app_latest_job_worker_test TSAN SOURCES latest_job_worker_test.cpp LIBS aotrack_runtime)
 aotrack_add_test(app_live_view_test SOURCES live_view_test.cpp LIBS aotrack_app_daemon opencv_imgcodecs)
 aotrack_add_test(app_detect_cli_test SOURCES detect_cli_test.cpp LIBS nlohmann_json::nlohmann_json opencv_imgcodecs opencv_imgproc)
 add_dependencies(app_detect_cli_test aotrack)
