@@ -1,9 +1,12 @@
 #pragma once
 // A worker thread with a one-job mailbox, for work that must stay off the frame path (drawing
 // and encoding previews): offer() never blocks on the work; a job offered while the previous
-// one is still pending or running is refused (the caller counts it), never queued. The thread
-// runs at background priority (runtime/thread_priority.h): it takes only what the frame path
-// leaves of the cores.
+// one is still pending or running is refused (the caller counts it), never queued.
+//
+// The thread keeps the process's priority on purpose: the work uses OpenCV, whose TBB back-end
+// may start TBB worker threads from it, and a thread inherits its creator's nice value, so a
+// lowered encoder could leave the frame pipeline with lowered TBB workers. The mailbox bounds the
+// work instead (one job at a time, the caller's rate).
 
 #include <condition_variable>
 #include <functional>
@@ -12,7 +15,6 @@
 #include <thread>
 #include <utility>
 
-#include "runtime/thread_priority.h"
 
 namespace aotrack::app {
 
@@ -49,7 +51,6 @@ class LatestJobWorker {
 
  private:
   void loop() {
-    runtime::lower_this_thread_priority();  // best effort: at worst it competes as before
     for (;;) {
       Job j;
       {

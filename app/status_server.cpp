@@ -23,6 +23,7 @@ namespace {
 constexpr std::size_t kWorkers = 32;
 
 // httplib's pool, its workers at background priority: requests yield the cores to the frames.
+// (They never run OpenCV or TBB work, so no pipeline thread can inherit their priority.)
 class BackgroundPool : public httplib::TaskQueue {
  public:
   explicit BackgroundPool(std::size_t n) : pool_(n) {}

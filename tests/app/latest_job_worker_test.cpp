@@ -1,11 +1,9 @@
 // The preview encoders' mailbox: every offered job is either done or refused (never queued, never
-// lost without a count), a pending job is finished at stop, and the worker runs at background
-// priority. Labelled tsan: offers race the worker.
+// lost without a count), one job runs at a time, and a pending job is finished at stop. Labelled
+// tsan: offers race the worker.
 #include "app/latest_job_worker.h"
 
 #include <gtest/gtest.h>
-#include <sys/resource.h>
-#include <sys/syscall.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -43,15 +41,6 @@ TEST(LatestJobWorker, EveryJobIsDoneOrRefusedAndNoneQueues) {
   EXPECT_EQ(done.load(), accepted);
   EXPECT_EQ(sum.load(), accepted_sum);
   EXPECT_EQ(overlap.load(), 0);  // one job at a time
-}
-
-TEST(LatestJobWorker, RunsAtBackgroundPriority) {
-  std::atomic<int> nice{-100};
-  LatestJobWorker<int> w;
-  w.start([&](int&) { nice = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid))); });
-  ASSERT_TRUE(w.offer(0));
-  w.stop();
-  EXPECT_EQ(nice.load(), runtime::kBackgroundNice);
 }
 
 }  // namespace
