@@ -44,7 +44,8 @@ std::vector<Preview> list_previews(const fs::path& dir) {
       v.push_back({std::stoll(m[1].str()), e.path()});
     }
   }
-  std::sort(v.begin(), v.end(), [](const Preview& a, const Preview& b) { return a.frame < b.frame; });
+  std::sort(v.begin(), v.end(),
+            [](const Preview& a, const Preview& b) { return a.frame < b.frame; });
   return v;
 }
 
@@ -86,7 +87,8 @@ int write_video(const SheetArgs& a, const std::vector<Preview>& previews, int& u
 
 int run(const SheetArgs& a) {
   std::error_code ec;
-  if (!fs::is_directory(a.dir, ec)) return usage_error("contact-sheet", a.dir + ": not a directory");
+  if (!fs::is_directory(a.dir, ec))
+    return usage_error("contact-sheet", a.dir + ": not a directory");
   const std::vector<Preview> previews = list_previews(a.dir);
   if (previews.empty()) {
     return usage_error("contact-sheet",

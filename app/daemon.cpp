@@ -199,9 +199,9 @@ core::Status Daemon::open_meta() {
 core::Status Daemon::open_outputs() {
   if (auto s = outputs_.open(cfg_.outputs); !s) return s;
   if (cfg_.outputs.preview_dir) {
-    preview_ = std::make_unique<PreviewWriter>(*cfg_.outputs.preview_dir,
-                                               cfg_.outputs.preview_every_n,
-                                               seq_.description.cameras.front().id);
+    preview_ =
+        std::make_unique<PreviewWriter>(*cfg_.outputs.preview_dir, cfg_.outputs.preview_every_n,
+                                        seq_.description.cameras.front().id);
     if (auto s = preview_->start(); !s) return s;
   }
   if (cfg_.status.enabled) {

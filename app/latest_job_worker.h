@@ -15,7 +15,6 @@
 #include <thread>
 #include <utility>
 
-
 namespace aotrack::app {
 
 template <typename Job>

@@ -17,8 +17,9 @@ void label(cv::Mat& img, const std::string& text, cv::Point at, const cv::Scalar
 
 }  // namespace
 
-cv::Mat draw_preview(const pipeline::CameraFrame& cf, const std::vector<tracking::TrackReport>& tracks,
-                     int out_width, const PreviewCaption& caption) {
+cv::Mat draw_preview(const pipeline::CameraFrame& cf,
+                     const std::vector<tracking::TrackReport>& tracks, int out_width,
+                     const PreviewCaption& caption) {
   cv::Mat out;
   if (cf.image.empty()) return out;
   const double scale = static_cast<double>(out_width) / cf.image.cols;
@@ -56,7 +57,8 @@ cv::Mat draw_preview(const pipeline::CameraFrame& cf, const std::vector<tracking
     const cv::Point half(t.valid ? 12 : 9, t.valid ? 12 : 9);
     cv::rectangle(out, at(*t.pixel) - half, at(*t.pixel) + half, colour, t.valid ? 2 : 1);
     // The label right of the square, or left of it where it would leave the image.
-    const std::string text = std::to_string(t.id) + " " + std::string(tracking::status_name(t.status));
+    const std::string text =
+        std::to_string(t.id) + " " + std::string(tracking::status_name(t.status));
     int base = 0;
     const int w = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.45, 3, &base).width;
     cv::Point where = at(*t.pixel) + cv::Point(half.x + 3, -6);

@@ -29,7 +29,7 @@ struct RunArgs {
   std::string camera;
   std::string summary_json;
   std::string preview_dir;
-  int status_port = -1;  // -1: the file's
+  int status_port = -1;     // -1: the file's
   int preview_every_n = 0;  // 0: the file's
   bool no_flare_filter = false;
   bool sequential = false;

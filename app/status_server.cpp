@@ -53,8 +53,9 @@ core::Result<int> StatusServer::start() {
     ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
   });
   // Monitoring must answer while other clients idle: each connection has its own worker (a
-  // pool larger than any monitoring setup needs, at background priority), a read may wait 1 s at most, a kept-alive
-  // connection serves a few requests and is closed after 1 s idle, and requests are small.
+  // pool larger than any monitoring setup needs, at background priority), a read may wait 1 s at
+  // most, a kept-alive connection serves a few requests and is closed after 1 s idle, and requests
+  // are small.
   server_->new_task_queue = [] { return new BackgroundPool(kWorkers); };
   server_->set_read_timeout(1, 0);
   server_->set_write_timeout(1, 0);

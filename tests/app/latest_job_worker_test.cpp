@@ -32,7 +32,7 @@ TEST(LatestJobWorker, EveryJobIsDoneOrRefusedAndNoneQueues) {
         ++refused;
       }
     }
-    w.stop();  // the pending job, if any, is done first
+    w.stop();                  // the pending job, if any, is done first
     EXPECT_FALSE(w.offer(1));  // stopped: refused
   }
   EXPECT_EQ(accepted + refused, 2000);

@@ -48,7 +48,8 @@ TEST(DrawPreview, ScalesAndMarksTracksAndHorizon) {
 TEST(DrawPreview, TentativeTracksAreYellowAndDeletedOnesAreNotDrawn) {
   auto deleted = track_at(400, 600, true);
   deleted.status = tracking::TrackStatus::kDeleted;
-  const cv::Mat out = draw_preview(frame_with_sky(), {track_at(1000, 200, false), deleted}, 1000, {});
+  const cv::Mat out =
+      draw_preview(frame_with_sky(), {track_at(1000, 200, false), deleted}, 1000, {});
   const cv::Vec3b ring = out.at<cv::Vec3b>(100, 509);  // radius 9 px, yellow
   EXPECT_GT(ring[1], 200);
   EXPECT_GT(ring[2], 200);

@@ -22,7 +22,8 @@ pipeline::CameraFrame frame_with_sky() {
 }
 
 TEST(PreviewWriter, WritesEveryNthFrameAsPng) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("aotrack_preview_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::path(::testing::TempDir()) / ("aotrack_preview_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   {
     PreviewWriter w(dir, 3, "left");
@@ -34,7 +35,9 @@ TEST(PreviewWriter, WritesEveryNthFrameAsPng) {
       set.frame_index = i;
       w.offer(set, out);
       // Give the writer time so that no frame is skipped as busy (the count is checked below).
-      for (int k = 0; k < 200 && w.written() + w.errors() + w.skipped_busy() < static_cast<std::uint64_t>(i / 3 + 1); ++k) {
+      for (int k = 0; k < 200 && w.written() + w.errors() + w.skipped_busy() <
+                                     static_cast<std::uint64_t>(i / 3 + 1);
+           ++k) {
         ::usleep(10'000);
       }
     }

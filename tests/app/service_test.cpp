@@ -33,7 +33,8 @@ TEST(MetricsText, EveryLineIsValidExposition) {
   s.active_tracks = 3;
   s.camera_connected = true;
   const std::string text = prometheus_text(sample_report(), s);
-  const std::regex sample(R"(^[a-zA-Z_:][a-zA-Z0-9_:]*(\{[a-z_]+="[^"]*"(,[a-z_]+="[^"]*")*\})? [-+0-9.eE]+$)");
+  const std::regex sample(
+      R"(^[a-zA-Z_:][a-zA-Z0-9_:]*(\{[a-z_]+="[^"]*"(,[a-z_]+="[^"]*")*\})? [-+0-9.eE]+$)");
   const std::regex comment(R"(^# (HELP|TYPE) [a-zA-Z_:][a-zA-Z0-9_:]* .+$)");
   std::istringstream in(text);
   std::string line;
@@ -45,8 +46,7 @@ TEST(MetricsText, EveryLineIsValidExposition) {
   }
   EXPECT_GT(samples, 40);
   EXPECT_NE(text.find("aotrack_frames_total{outcome=\"dropped_late\"} 1"), std::string::npos);
-  EXPECT_NE(text.find("aotrack_stage_deadline_misses_total{stage=\"flare\"} 1"),
-            std::string::npos);
+  EXPECT_NE(text.find("aotrack_stage_deadline_misses_total{stage=\"flare\"} 1"), std::string::npos);
   EXPECT_NE(text.find("aotrack_active_tracks 3"), std::string::npos);
   // The attitude lines appear once a frame with attitude was tracked.
   EXPECT_EQ(text.find("aotrack_attitude_aided"), std::string::npos);
@@ -69,8 +69,9 @@ TEST(MetricsText, TheAttitudeAidingStateIsReported) {
 }
 
 TEST(StatusServer, ServesMetricsAndStatusOnLoopback) {
-  StatusServer server({"127.0.0.1", 0}, [] { return std::string("aotrack_up 1\n"); },
-                      [] { return std::string(R"({"state":"running"})"); });
+  StatusServer server(
+      {"127.0.0.1", 0}, [] { return std::string("aotrack_up 1\n"); },
+      [] { return std::string(R"({"state":"running"})"); });
   auto port = server.start();
   ASSERT_TRUE(port) << port.error().message;
   httplib::Client cli("127.0.0.1", *port);
@@ -119,7 +120,8 @@ TEST(StatusServer, ServesTheLivePageAndEachCamerasLatestPreview) {
 }
 
 TEST(StatusServer, WithoutAPreviewSourceThePreviewsAreNotFound) {
-  StatusServer server({"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string(); });
+  StatusServer server(
+      {"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string(); });
   auto port = server.start();
   ASSERT_TRUE(port) << port.error().message;
   httplib::Client cli("127.0.0.1", *port);
@@ -129,10 +131,12 @@ TEST(StatusServer, WithoutAPreviewSourceThePreviewsAreNotFound) {
 }
 
 TEST(StatusServer, BindFailureIsAnError) {
-  StatusServer a({"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string(); });
+  StatusServer a(
+      {"127.0.0.1", 0}, [] { return std::string(); }, [] { return std::string(); });
   auto port = a.start();
   ASSERT_TRUE(port);
-  StatusServer b({"127.0.0.1", *port}, [] { return std::string(); }, [] { return std::string(); });
+  StatusServer b(
+      {"127.0.0.1", *port}, [] { return std::string(); }, [] { return std::string(); });
   auto r = b.start();
   ASSERT_FALSE(r);
   EXPECT_NE(r.error().message.find(std::to_string(*port)), std::string::npos);

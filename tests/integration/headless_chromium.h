@@ -86,8 +86,7 @@ class HeadlessChromium {
   bool open(const std::string& url, int width, int height) {
     auto t = call("Target.createTarget", {{"url", "about:blank"}});
     if (!t) return false;
-    auto a = call("Target.attachToTarget",
-                  {{"targetId", (*t)["targetId"]}, {"flatten", true}});
+    auto a = call("Target.attachToTarget", {{"targetId", (*t)["targetId"]}, {"flatten", true}});
     if (!a) return false;
     session_ = (*a)["sessionId"].get<std::string>();
     if (!call("Emulation.setDeviceMetricsOverride",
@@ -98,8 +97,8 @@ class HeadlessChromium {
 
   // The value of a script expression in the page (returned by value), or nullopt when the page
   // did not answer within `wait` (a hung page) or the script threw.
-  std::optional<nlohmann::json> evaluate(const std::string& expression,
-                                         std::chrono::milliseconds wait = std::chrono::seconds(10)) {
+  std::optional<nlohmann::json> evaluate(
+      const std::string& expression, std::chrono::milliseconds wait = std::chrono::seconds(10)) {
     auto r = call("Runtime.evaluate", {{"expression", expression}, {"returnByValue", true}}, wait);
     if (!r || r->contains("exceptionDetails")) return std::nullopt;
     return (*r)["result"].value("value", nlohmann::json());

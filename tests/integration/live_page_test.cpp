@@ -84,16 +84,17 @@ TEST(LivePage, UpdatesTheTrackTableAndPreviewWhileFramesArrive) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   const fs::path seq = dir / "seq";
-  const auto sim = run_command(kBin + " sim " + (kSource / "tests/data/scenarios/short_headon.yaml").string() +
-                               " --out " + seq.string() + " --size 640x480 --camera left");
+  const auto sim =
+      run_command(kBin + " sim " + (kSource / "tests/data/scenarios/short_headon.yaml").string() +
+                  " --out " + seq.string() + " --size 640x480 --camera left");
   ASSERT_EQ(sim.exit_code, 0) << sim.err;
 
   // Half real-time speed: 51 frames over about 10 s, while the browser watches.
   const int port = 40000 + static_cast<int>(::getpid() % 20000);
-  const std::string cmd = "exec " + kBin + " run --config " +
-                          (kSource / "config/aotrack.yaml").string() + " --source replay:" +
-                          seq.string() + " --speed 0.5 --tracks /dev/null --status-port " +
-                          std::to_string(port) + " 2>" + (dir / "daemon.log").string();
+  const std::string cmd =
+      "exec " + kBin + " run --config " + (kSource / "config/aotrack.yaml").string() +
+      " --source replay:" + seq.string() + " --speed 0.5 --tracks /dev/null --status-port " +
+      std::to_string(port) + " 2>" + (dir / "daemon.log").string();
   const pid_t daemon = ::fork();
   ASSERT_GE(daemon, 0);
   if (daemon == 0) {
@@ -113,7 +114,8 @@ TEST(LivePage, UpdatesTheTrackTableAndPreviewWhileFramesArrive) {
     test::HeadlessChromium browser(dir / "profile");
     ASSERT_TRUE(browser.started()) << browser.error();
     ASSERT_TRUE(browser.open("http://127.0.0.1:" + std::to_string(port) + "/", 1400, 900))
-        << browser.error() << "\n" << test::slurp(browser.log_file());
+        << browser.error() << "\n"
+        << test::slurp(browser.log_file());
     // Watch while the replay runs (it ends by itself).
     for (int i = 0; i < 60 && ::waitpid(daemon, nullptr, WNOHANG) == 0; ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(250));

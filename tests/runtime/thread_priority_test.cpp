@@ -11,9 +11,7 @@
 namespace aotrack::runtime {
 namespace {
 
-int my_nice() {
-  return ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid)));
-}
+int my_nice() { return ::getpriority(PRIO_PROCESS, static_cast<id_t>(::syscall(SYS_gettid))); }
 
 TEST(ThreadPriority, RaisesTheCallingThreadsNiceValueOnly) {
   const int before = my_nice();
