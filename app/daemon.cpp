@@ -411,7 +411,7 @@ std::string Daemon::status_text() const {
   nlohmann::json j = status_json(pipeline_->report(), service_status());
   j["sequence"] = seq_.description.name;
   j["source"] = opt_.source_text.empty() ? cfg_.source->location : opt_.source_text;
-  j["live"] = live_ ? true : false;
+  j["live_source"] = live_;
   if (!live_) j["speed"] = cfg_.source->speed;
   if (live_view_) j["view"] = live_view_->status_json();
   return j.dump(2);

@@ -42,7 +42,9 @@ struct Detection {
   Eigen::Vector3d ray_cam{0, 0, 1};   // unit ray through the centroid, camera frame
   PixelBox box;                       // bounding box of the blob's pixels [px]
   double size_px = 0.0;               // largest side of the box [px]
-  int area_px = 0;                    // pixels above the threshold [px^2]
+  // The object's own extent (detectors/target_extent.h) [px]; 0 when not measured.
+  double extent_px = 0.0;
+  int area_px = 0;  // pixels above the threshold [px^2]
   // Peak response against the local background [DN]: the top-hat value (the grey-level step to
   // the morphological background) or the frame difference against the registered previous
   // frame. Always >= 0; the sign is in `polarity`.

@@ -5,6 +5,7 @@ add_library(aotrack_detectors
   tile_noise.cpp
   blob_extractor.cpp
   detection_util.cpp
+  target_extent.cpp
   morphological_detector.cpp
   infinite_homography.cpp
   block_warp.cpp

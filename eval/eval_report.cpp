@@ -26,6 +26,10 @@ std::string opt_fmt(const char* f, const std::optional<double>& v) {
   return v ? fmt(f, *v) : std::string("–");
 }
 
+std::optional<double> percent(const std::optional<double>& v) {
+  return v ? std::optional<double>(100.0 * *v) : std::nullopt;
+}
+
 }  // namespace
 
 json evaluation_to_json(const TrackEvaluation& ev, const EvalOptions& o) {
@@ -64,6 +68,13 @@ json evaluation_to_json(const TrackEvaluation& ev, const EvalOptions& o) {
     r["frames_matched"] = i.frames_matched;
     r["max_range_in_view_m"] = opt(i.max_range_in_view_m);
     r["median_error_mrad"] = opt(i.median_error_mrad);
+    auto score = [&](const EstimateScore& e) {
+      return json{{"frames", e.frames},
+                  {"median_rel_error", opt(e.median_rel_error)},
+                  {"within_two_sigma", opt(e.within_two_sigma)}};
+    };
+    r["range_estimate"] = score(i.range);
+    r["ttc_estimate"] = score(i.ttc);  // truth: time to closest approach, inside 30 s
     std::vector<std::pair<int, std::int64_t>> by;
     for (const auto& [id, n] : i.matched_by) by.emplace_back(n, id);
     std::sort(by.rbegin(), by.rend());
@@ -140,6 +151,15 @@ std::string evaluation_to_markdown(const TrackEvaluation& ev) {
     }
     s << " | " << fmt("%.0f m", i.cpa.range_m) << (i.cpa.inside ? "" : " (edge)") << " | "
       << i.frames_in_view << " | " << i.frames_matched << " |\n";
+  }
+  s << "\n| intruder | range: frames | median error | within 2σ | TTC (≤ 30 s): frames | median "
+       "error | within 2σ |\n|---|---|---|---|---|---|---|\n";
+  for (const auto& i : ev.intruders) {
+    s << "| " << i.id << " | " << i.range.frames << " | "
+      << opt_fmt("%.0f %%", percent(i.range.median_rel_error)) << " | "
+      << opt_fmt("%.2f", i.range.within_two_sigma) << " | " << i.ttc.frames << " | "
+      << opt_fmt("%.0f %%", percent(i.ttc.median_rel_error)) << " | "
+      << opt_fmt("%.2f", i.ttc.within_two_sigma) << " |\n";
   }
   s << "\n| false tracks | of which flares | AFDR | HFAR [/h] | EDR | MOTA | MOTP [mrad] | ID "
        "switches |\n|---|---|---|---|---|---|---|---|\n";

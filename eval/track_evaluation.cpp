@@ -10,6 +10,8 @@
 namespace aotrack::eval {
 namespace {
 
+constexpr double kTtcScoredS = 30.0;  // a time to collision is scored inside this [s]
+
 using tracking::TrackReport;
 
 double iou_offset(double iou) { return (1.0 - iou) / (1.0 + iou); }
@@ -94,6 +96,8 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
   std::map<std::int64_t, TrackStats> stats;
   ev.intruders.resize(ni);
   std::vector<std::vector<double>> errors(ni);
+  std::vector<std::vector<double>> range_err(ni), ttc_err(ni);  // relative errors
+  std::vector<int> range_in(ni, 0), ttc_in(ni, 0);              // within two sigma
   for (std::size_t i = 0; i < ni; ++i) {
     ev.intruders[i].id = ids[i];
     ev.intruders[i].cpa = truth.cpa(ids[i]);
@@ -156,6 +160,16 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
           ++ir.frames_matched;
           errors[i].push_back(a * 1e3);
           ++ir.matched_by[r.id];
+          if (r.range) {
+            const double range_truth = ft.rel[i]->range_m;
+            range_err[i].push_back(std::abs(r.range->range_m - range_truth) / range_truth);
+            range_in[i] += std::abs(r.range->range_m - range_truth) <= 2.0 * r.range->range_sigma_m;
+            const double ttc = static_cast<double>(ir.cpa.utc_ns - f.utc_ns) * 1e-9;
+            if (r.range->ttc_s && ttc > 0 && ttc <= kTtcScoredS) {
+              ttc_err[i].push_back(std::abs(*r.range->ttc_s - ttc) / ttc);
+              ttc_in[i] += std::abs(*r.range->ttc_s - ttc) <= 2.0 * *r.range->ttc_sigma_s;
+            }
+          }
           FirstTrack ftk;
           ftk.frame_index = f.frame_index;
           ftk.utc_ns = f.utc_ns;
@@ -248,6 +262,15 @@ TrackEvaluation evaluate_tracks(const SequenceTruth& truth, const std::vector<Tr
   for (std::size_t i = 0; i < ni; ++i) {
     IntruderResult& ir = ev.intruders[i];
     ir.median_error_mrad = median(errors[i]);
+    auto score = [](const std::vector<double>& err, int in) {
+      EstimateScore e;
+      e.frames = static_cast<int>(err.size());
+      e.median_rel_error = median(err);
+      if (e.frames > 0) e.within_two_sigma = static_cast<double>(in) / e.frames;
+      return e;
+    };
+    ir.range = score(range_err[i], range_in[i]);
+    ir.ttc = score(ttc_err[i], ttc_in[i]);
     for (const auto& [id, ftk] : first_match[i]) {
       const int valid = stats[id].valid;
       if (ir.matched_by[id] < opt.explained_fraction * valid) continue;

@@ -57,6 +57,15 @@ struct FirstTrack {
   double error_mrad = 0.0;  // angle between the track's bearing and the truth
 };
 
+// The tracks' own range or time-to-collision estimates against the truth, over the frames in
+// which a valid track matched the intruder (TTC: the truth's time to closest approach, inside
+// 30 s only).
+struct EstimateScore {
+  int frames = 0;                          // matched frames with an estimate
+  std::optional<double> median_rel_error;  // median |estimate - truth| / truth
+  std::optional<double> within_two_sigma;  // fraction of those frames
+};
+
 struct IntruderResult {
   std::string id;
   std::optional<FirstTrack> first;
@@ -65,7 +74,9 @@ struct IntruderResult {
   int frames_matched = 0;  // frames with a valid track matching it
   std::optional<double> max_range_in_view_m;
   std::optional<double> median_error_mrad;  // over the matched frames
-  std::map<std::int64_t, int> matched_by;   // frames matched, by track id
+  EstimateScore range;                      // tracking/range_estimate.h
+  EstimateScore ttc;
+  std::map<std::int64_t, int> matched_by;  // frames matched, by track id
 };
 
 struct FalseTrack {

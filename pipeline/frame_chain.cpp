@@ -13,6 +13,7 @@
 #include "detectors/horizon_estimate.h"
 #include "detectors/infinite_homography.h"
 #include "detectors/morphological_detector.h"
+#include "detectors/target_extent.h"
 #include "flare/flare_detector.h"
 #include "flare/sun_for_frame.h"
 #include "pipeline/dtm_terrain_query.h"
@@ -426,6 +427,7 @@ core::Status FrameChain::fuse(FrameSet& set) {
     cd.camera = m.lanes[c].model;
     cd.detections = cf.morph;
     cd.detections.insert(cd.detections.end(), cf.diff.begin(), cf.diff.end());
+    detectors::measure_extents(cf.image, cd.detections);  // for the range from the size
     if (cf.flare) {
       cd.flare = std::make_shared<const core::FlareObservation>(cf.flare->observation());
     }

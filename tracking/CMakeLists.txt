@@ -15,6 +15,7 @@ add_library(aotrack_tracking
   static_filter.cpp
   flare_filter.cpp
   ground_filter.cpp
+  range_estimate.cpp
   tracker.cpp
   track_json.cpp
 )

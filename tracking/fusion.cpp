@@ -87,6 +87,7 @@ std::vector<CameraObject> cluster_detections(const std::vector<CameraDetections>
         px += w * d->centroid_px;
         ray += w * d->ray_cam.normalized();
         o.m.size_px = std::max(o.m.size_px, d->size_px);
+        o.m.extent_px = std::max(o.m.extent_px, d->extent_px);
         o.m.contrast = std::max(o.m.contrast, d->contrast);
         o.m.detectors |= detector_bit(d->detector);
         if (d->score > strongest->score) strongest = d;
@@ -161,6 +162,7 @@ std::vector<Measurement> measurements_from_objects(std::vector<CameraObject> obj
       const Measurement& other = objects[k].m;
       m.views.push_back(view_of(objects[k]));
       m.size_px = std::max(m.size_px, other.size_px);
+      m.extent_px = std::max(m.extent_px, other.extent_px);
       m.contrast = std::max(m.contrast, other.contrast);
       m.score = std::max(m.score, other.score);
       m.detectors |= other.detectors;

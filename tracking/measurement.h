@@ -33,8 +33,9 @@ struct Measurement {
   Eigen::Matrix3d cov_ned = Eigen::Matrix3d::Zero();  // bearing covariance (rank 2) [rad^2]
   std::vector<MeasurementView> views;                 // views[0] is the primary (strongest) view
   double size_px = 0.0;                               // largest detection size [px]
-  double contrast = 0.0;                              // largest contrast [DN]
-  core::Polarity polarity = core::Polarity::kDark;    // of the strongest detection
+  double extent_px = 0.0;  // largest measured extent (core::Detection::extent_px); 0: none
+  double contrast = 0.0;   // largest contrast [DN]
+  core::Polarity polarity = core::Polarity::kDark;  // of the strongest detection
   // Combined score: the strongest detection's score of each detector, added in quadrature
   // (independent evidence); dimensionless.
   double score = 0.0;

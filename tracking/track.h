@@ -13,6 +13,7 @@
 #include "core/geodesy.h"
 #include "core/time.h"
 #include "tracking/bearing_filter.h"
+#include "tracking/range_estimate.h"
 
 namespace aotrack::tracking {
 
@@ -94,6 +95,7 @@ struct Track {
   Eigen::Vector2d last_pixel{0, 0};
   double score = 0.0;  // exponential average of the measurement scores (weight 0.3)
   double size_px = 0.0;
+  std::deque<SizeSample> sizes;  // apparent sizes of the last RangeConfig::window_s, oldest first
   double contrast = 0.0;
   core::Polarity polarity = core::Polarity::kDark;  // the majority of its hits
   int dark_hits = 0;

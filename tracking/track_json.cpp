@@ -136,6 +136,12 @@ json track_to_json(const TrackReport& r) {
   j["pixel_source"] = r.pixel ? (r.pixel_measured ? "measured" : "predicted") : "none";
   j["score"] = r.score;
   j["size_px"] = r.size_px;
+  const auto opt = [](const std::optional<double>& v) { return v ? json(*v) : json(nullptr); };
+  j["range_m"] = r.range ? json(r.range->range_m) : json(nullptr);
+  j["range_sigma_m"] = r.range ? json(r.range->range_sigma_m) : json(nullptr);
+  j["range_source"] = r.range ? json("size") : json(nullptr);
+  j["ttc_s"] = r.range ? opt(r.range->ttc_s) : json(nullptr);
+  j["ttc_sigma_s"] = r.range ? opt(r.range->ttc_sigma_s) : json(nullptr);
   j["contrast"] = r.contrast;
   j["polarity"] = std::string(polarity_text(r.polarity));
   json dets = json::array();
@@ -220,6 +226,16 @@ core::Result<TrackReport> track_from_json(const nlohmann::json& j, const std::st
   r.pixel_measured = rd.text("pixel_source", false) == "measured";
   r.score = rd.number("score", 0.0, false);
   r.size_px = rd.number("size_px", 0.0, false);
+  if (rd.field("range_m", false)) {
+    RangeEstimate e;
+    e.range_m = rd.number("range_m");
+    e.range_sigma_m = rd.number("range_sigma_m");
+    if (rd.field("ttc_s", false)) {
+      e.ttc_s = rd.number("ttc_s");
+      e.ttc_sigma_s = rd.number("ttc_sigma_s");
+    }
+    r.range = e;
+  }
   r.contrast = rd.number("contrast", 0.0, false);
   r.polarity =
       rd.text("polarity", false) == "bright" ? core::Polarity::kBright : core::Polarity::kDark;

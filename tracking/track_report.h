@@ -10,6 +10,7 @@
 
 #include "core/detection.h"
 #include "core/time.h"
+#include "tracking/range_estimate.h"
 #include "tracking/track.h"
 
 namespace aotrack::tracking {
@@ -47,6 +48,9 @@ struct TrackReport {
   bool pixel_measured = false;
   double score = 0.0;
   double size_px = 0.0;
+  // Range from the apparent size and a size prior, and time to collision from its growth
+  // (tracking/range_estimate.h); none while the target is too small to say.
+  std::optional<RangeEstimate> range;
   double contrast = 0.0;
   core::Polarity polarity = core::Polarity::kDark;
   std::uint8_t detectors = 0;  // detector_bit() mask

@@ -121,9 +121,9 @@ core::Result<TrackerOutput> Tracker::process(const TrackerInput& frame) {
     ++out.stats.deleted_tracks;
   }
   for (const Track& t : tracks_) {
-    out.tracks.push_back(report(
-        t, frame, w.has_attitude() ? std::optional<Eigen::Matrix3d>(w.R_BN) : std::nullopt,
-        w.source));
+    out.tracks.push_back(
+        report(t, frame, w.has_attitude() ? std::optional<Eigen::Matrix3d>(w.R_BN) : std::nullopt,
+               w.source));
     if (t.status == TrackStatus::kDeleted) ++out.stats.deleted_tracks;
   }
   std::erase_if(tracks_, [](const Track& t) { return t.status == TrackStatus::kDeleted; });
@@ -205,10 +205,10 @@ void Tracker::fuse(FrameWork& w) {
 std::vector<Measurement> Tracker::measurements(const TrackerInput& frame,
                                                const Eigen::Matrix3d& R_BN,
                                                const Eigen::Matrix3d& attitude_cov) const {
-  return frame.objects ? measurements_from_objects(*frame.objects, frame.cameras, R_BN,
-                                                   config_.fusion, attitude_cov)
-                       : fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise,
-                                         attitude_cov);
+  return frame.objects
+             ? measurements_from_objects(*frame.objects, frame.cameras, R_BN, config_.fusion,
+                                         attitude_cov)
+             : fuse_detections(frame.cameras, R_BN, config_.fusion, config_.noise, attitude_cov);
 }
 
 GateEntry Tracker::gate(const Track& t, const Measurement& m,
@@ -297,6 +297,13 @@ void Tracker::take_attributes(Track& t, const Measurement& m, int slot) {
   t.detectors |= m.detectors;
 }
 
+void Tracker::add_size_sample(Track& t, const Measurement& m, int slot, core::UtcNs utc) const {
+  const double f = camera_models_[static_cast<std::size_t>(slot)].intrinsics().fx;
+  if (!(f > 0) || !(m.extent_px > 0)) return;  // not measured: no sample rather than a mixed one
+  t.sizes.push_back({utc, m.extent_px / f, config_.range.size_noise_px / f});
+  prune_size_samples(t.sizes, config_.range);
+}
+
 void Tracker::update(FrameWork& w) {
   const int nt = static_cast<int>(tracks_.size());
   for (int i = 0; i < nt; ++i) {
@@ -332,6 +339,7 @@ void Tracker::update(FrameWork& w) {
       t.consecutive_misses = 0;
       t.last_hit_utc = w.frame.utc_ns;
       take_attributes(t, m, rec.camera_slot);
+      add_size_sample(t, m, rec.camera_slot, w.frame.utc_ns);
     }
     remember(t, std::move(rec));
   }
@@ -356,6 +364,7 @@ void Tracker::spawn(FrameWork& w) {
     t.associated_this_frame = true;
     HitRecord rec = make_record(w, m, false, false);
     take_attributes(t, m, rec.camera_slot);
+    add_size_sample(t, m, rec.camera_slot, w.frame.utc_ns);
     remember(t, std::move(rec));
     tracks_.push_back(std::move(t));
     ++w.stats.new_tracks;
@@ -581,6 +590,7 @@ TrackReport Tracker::report(const Track& t, const TrackerInput& frame,
   }
   r.score = t.score;
   r.size_px = t.size_px;
+  r.range = estimate_range(t.sizes, frame.utc_ns, config_.range);
   r.contrast = t.contrast;
   r.polarity = t.polarity;
   r.detectors = t.detectors;

@@ -86,6 +86,8 @@ class Tracker {
                         bool masked_centre) const;
   void remember(Track& t, HitRecord r) const;
   static void take_attributes(Track& t, const Measurement& m, int slot);
+  // The measurement's apparent size, for the range and time to collision.
+  void add_size_sample(Track& t, const Measurement& m, int slot, core::UtcNs utc) const;
   std::optional<ArtifactPrediction> predict_artifact(const Track& t, const TrackerInput& frame,
                                                      const std::vector<int>& frame_camera,
                                                      const Eigen::Matrix3d& R_BN) const;

@@ -104,6 +104,17 @@ std::vector<std::string> TrackingConfig::validate() const {
   c.positive("flare_filter.min_discrimination_px", flare_filter.min_discrimination_px, 10000.0);
   c.range("flare_filter.min_residual_ratio", flare_filter.min_residual_ratio, 1.0, 1000.0);
 
+  c.positive("range.span_m", range.span_m, 1000.0);
+  c.range("range.span_sigma_rel", range.span_sigma_rel, 0.0, 10.0);
+  c.positive("range.size_noise_px", range.size_noise_px, 100.0);
+  c.range("range.min_size_px", range.min_size_px, 0.0, 1000.0);
+  c.positive("range.window_s", range.window_s, 60.0);
+  c.int_range("range.min_samples", range.min_samples, 3, 1000);
+  c.positive("range.ttc_min_significance", range.ttc_min_significance, 100.0);
+  c.range("range.ttc_min_size_px", range.ttc_min_size_px, 0.0, 1000.0);
+  c.positive("range.max_ttc_s", range.max_ttc_s, 3600.0);
+  c.range("range.ttc_model_sigma_rel", range.ttc_model_sigma_rel, 0.0, 10.0);
+
   c.int_range("history_hits", history_hits, 2, 1000);
   const int need = std::max({static_filter.min_hits, ground_filter.min_hits, flare_filter.min_hits,
                              flare_filter.mask_window});

@@ -172,6 +172,29 @@ struct FlareFilterConfig {
   double min_residual_ratio = 3.0;
 };
 
+struct RangeConfig {
+  // Range from the apparent size (tracking/range_estimate.h): the size prior, a light
+  // aircraft's wingspan, and its spread (1 sigma, relative; 8-15 m spans).
+  double span_m = 11.0;
+  double span_sigma_rel = 0.3;
+  double size_noise_px = 1.0;  // a detection's size noise, 1 sigma [px]
+  double min_size_px = 3.0;    // smaller: the optics' blur, not the aircraft; no range
+  // The apparent size's growth rate (time to collision) from this much history, at least
+  // min_samples hits, reported when it differs from no growth by ttc_min_significance sigma
+  // (the sizes' errors come in runs, not independently: more than the usual two); a time to
+  // collision longer than max_ttc_s is reported as none.
+  double window_s = 3.0;
+  int min_samples = 10;
+  double ttc_min_significance = 3.0;
+  // Smaller (the newest size): a small aircraft's faint wings are partly below the noise, and
+  // more of them rise above it as it closes, so its image grows faster than its range shrinks.
+  double ttc_min_size_px = 8.0;
+  double max_ttc_s = 120.0;
+  // The time to collision's model error, 1 sigma relative, added to the fit's: the seen part of
+  // the span still changes, and a crossing target's growth is not its time to closest approach.
+  double ttc_model_sigma_rel = 0.3;
+};
+
 struct TrackingConfig {
   FusionConfig fusion;
   NoiseConfig noise;
@@ -182,6 +205,7 @@ struct TrackingConfig {
   StaticFilterConfig static_filter;
   GroundFilterConfig ground_filter;
   FlareFilterConfig flare_filter;
+  RangeConfig range;
   // Measurements of a track kept for the filters (a ring buffer; >= every filter's min_hits).
   // Longer windows see more parallax and attitude change (3 s at 10 Hz).
   int history_hits = 30;

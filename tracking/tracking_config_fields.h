@@ -108,6 +108,21 @@ void visit_fields(C& c, V&& v) {
   v("min_residual_ratio", c.min_residual_ratio);
 }
 
+template <class C, class V>
+requires std::same_as<std::remove_const_t<C>, RangeConfig>
+void visit_fields(C& c, V&& v) {
+  v("span_m", c.span_m);
+  v("span_sigma_rel", c.span_sigma_rel);
+  v("size_noise_px", c.size_noise_px);
+  v("min_size_px", c.min_size_px);
+  v("window_s", c.window_s);
+  v("min_samples", c.min_samples);
+  v("ttc_min_significance", c.ttc_min_significance);
+  v("ttc_min_size_px", c.ttc_min_size_px);
+  v("max_ttc_s", c.max_ttc_s);
+  v("ttc_model_sigma_rel", c.ttc_model_sigma_rel);
+}
+
 // Without `fusion`: it configures the fusion stage, a section of its own in a file.
 template <class C, class V>
 requires std::same_as<std::remove_const_t<C>, TrackingConfig>
@@ -120,6 +135,7 @@ void visit_fields(C& c, V&& v) {
   v("static_filter", c.static_filter);
   v("ground_filter", c.ground_filter);
   v("flare_filter", c.flare_filter);
+  v("range", c.range);
   v("history_hits", c.history_hits);
 }
 

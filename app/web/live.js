@@ -38,7 +38,7 @@ function setState(state, reasons) {
 }
 
 function renderRun(s) {
-  const what = s.live ? "live camera" : (s.speed > 0 ? "replay ×" + s.speed : "replay, as fast as possible");
+  const what = s.live_source ? "live camera" : (s.speed > 0 ? "replay ×" + s.speed : "replay, as fast as possible");
   document.getElementById("run").textContent = (s.sequence || "") + " · " + what + " · " + (s.source || "");
   const v = s.view || {};
   document.getElementById("clock").textContent =
@@ -61,6 +61,10 @@ function renderTracks(tracks) {
     const rate = t.azimuth_rate_dps === null ? null :
       Math.hypot(t.azimuth_rate_dps * Math.cos(t.elevation_deg * Math.PI / 180), t.elevation_rate_dps);
     cell(row, fixed(rate, 2));
+    cell(row, t.range_m === null || t.range_m === undefined ? "–" :
+      fixed(t.range_m, 0) + " ±" + fixed(t.range_sigma_m, 0));
+    cell(row, t.ttc_s === null || t.ttc_s === undefined ? "–" :
+      fixed(t.ttc_s, 1) + " ±" + fixed(t.ttc_sigma_s, 1));
     cell(row, fixed(t.age_s, 1));
     cell(row, String(t.hits));
     cell(row, (t.detectors || []).map(d => d === "morphological" ? "M" : d === "differencing" ? "D" : d).join("+"));
@@ -72,7 +76,8 @@ function renderTracks(tracks) {
   document.getElementById("tracks-note").textContent =
     (tracks.length === 0 ? "No track. " : "") +
     (image ? "No attitude: bearings are relative to the camera at the first frame, not to north and the horizon. " : "") +
-    "Range and time to collision are not estimated yet.";
+    "Range from the apparent size and a size prior (a light aircraft, 11 m ±30 %); time to " +
+    "collision from its growth, once significant. No alert levels yet.";
 }
 
 function renderFrames(s) {

@@ -10,3 +10,4 @@ aotrack_add_test(detectors_frame_registration_test SOURCES frame_registration_te
                  LIBS aotrack_detectors)
 aotrack_add_test(detectors_horizon_estimate_test SOURCES horizon_estimate_test.cpp LIBS aotrack_detectors)
 aotrack_add_test(detectors_ground_tether_test SOURCES ground_tether_test.cpp LIBS aotrack_detectors)
+aotrack_add_test(detectors_target_extent_test SOURCES target_extent_test.cpp LIBS aotrack_detectors)

@@ -6,5 +6,6 @@ aotrack_add_test(tracking_fusion_test SOURCES fusion_test.cpp LIBS aotrack_track
 aotrack_add_test(tracking_tracker_test SOURCES tracker_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_filters_test SOURCES filters_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_track_json_test SOURCES track_json_test.cpp LIBS aotrack_tracking)
+aotrack_add_test(tracking_range_estimate_test SOURCES range_estimate_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_attitude_aiding_test SOURCES attitude_aiding_test.cpp LIBS aotrack_tracking)
 aotrack_add_test(tracking_image_attitude_test SOURCES image_attitude_test.cpp LIBS aotrack_tracking)

@@ -31,6 +31,7 @@ TrackReport sample() {
   r.pixel_measured = false;
   r.score = 9.5;
   r.size_px = 4;
+  r.range = RangeEstimate{2400.0, 720.0, 21.5, 3.25};
   r.contrast = 31;
   r.polarity = core::Polarity::kBright;
   r.detectors = detector_bit(core::DetectorId::kDifferencing);
@@ -68,6 +69,31 @@ TEST(TrackJson, RoundTripsEveryField) {
   EXPECT_EQ(b.rejection.reason, RejectReason::kFlareMotion);
   EXPECT_EQ(b.rejection.frame_index, 40);
   EXPECT_EQ(b.rejection.detail, a.rejection.detail);
+  ASSERT_TRUE(b.range);
+  EXPECT_EQ(b.range->range_m, 2400.0);
+  EXPECT_EQ(b.range->range_sigma_m, 720.0);
+  EXPECT_EQ(b.range->ttc_s, 21.5);
+  EXPECT_EQ(b.range->ttc_sigma_s, 3.25);
+}
+
+TEST(TrackJson, RangeAndTimeToCollisionAreNullWhenUnknown) {
+  TrackReport a = sample();
+  a.range = RangeEstimate{900.0, 300.0, std::nullopt, std::nullopt};
+  const nlohmann::json j = track_to_json(a);
+  EXPECT_EQ(j["range_m"], 900.0);
+  EXPECT_EQ(j["range_source"], "size");
+  EXPECT_TRUE(j["ttc_s"].is_null());
+  EXPECT_TRUE(j["ttc_sigma_s"].is_null());
+  a.range.reset();
+  const nlohmann::json k = track_to_json(a);
+  EXPECT_TRUE(k["range_m"].is_null());
+  EXPECT_TRUE(k["range_source"].is_null());
+  std::istringstream in(k.dump() + "\n" + j.dump() + "\n");
+  auto r = parse_tracks_jsonl(in, "t.jsonl");
+  ASSERT_TRUE(r.ok()) << r.error().message;
+  EXPECT_FALSE((*r)[0].range);
+  ASSERT_TRUE((*r)[1].range);
+  EXPECT_FALSE((*r)[1].range->ttc_s);
 }
 
 TEST(TrackJson, MalformedRecordsNameTheLineAndField) {
