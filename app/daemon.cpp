@@ -128,8 +128,7 @@ core::Status Daemon::open_chain() {
   if (!chain) return chain.error();
   chain_ = std::move(*chain);
   // A DTM was configured but could not be read: the chain runs on the ellipsoid.
-  dtm_unreadable_ = !seq_.description.dtm.empty() && !chain_->dtm();
-  if (dtm_unreadable_) {
+  if (!seq_.description.dtm.empty() && !chain_->dtm()) {
     spdlog::error("{}; running degraded: ellipsoid horizon for the sky mask and ground filter",
                   chain_->terrain_description());
   }
@@ -384,8 +383,8 @@ ServiceStatus Daemon::service_status() const {
     s.faults.push_back("meta missing or stale: image-only flare direction, no sky mask");
   }
   if (!chain_->dtm()) {
-    s.faults.push_back(dtm_unreadable_ ? chain_->terrain_description()
-                                       : chain_->terrain_description());
+    // Either way it says what the horizon is instead: unreadable DTM, or flat ground.
+    s.faults.push_back(chain_->terrain_description());
   }
   if (const int a = last_attitude_source_.load(); a >= 0) {
     const auto src = static_cast<tracking::AttitudeSource>(a);
@@ -407,12 +406,16 @@ ServiceStatus Daemon::service_status() const {
   return s;
 }
 
-std::string Daemon::status_text() const {
-  nlohmann::json j = status_json(pipeline_->report(), service_status());
+void Daemon::add_run_identity(nlohmann::json& j) const {
   j["sequence"] = seq_.description.name;
   j["source"] = opt_.source_text.empty() ? cfg_.source->location : opt_.source_text;
-  j["live_source"] = live_;
   if (!live_) j["speed"] = cfg_.source->speed;
+}
+
+std::string Daemon::status_text() const {
+  nlohmann::json j = status_json(pipeline_->report(), service_status());
+  add_run_identity(j);
+  j["live_source"] = live_;
   if (live_view_) j["view"] = live_view_->status_json();
   return j.dump(2);
 }
@@ -512,10 +515,8 @@ const FeedResult& Daemon::serve() {
 
 nlohmann::json Daemon::summary() const {
   nlohmann::json summary = status_json(pipeline_->report(), service_status());
-  summary["sequence"] = seq_.description.name;
-  summary["source"] = opt_.source_text.empty() ? cfg_.source->location : opt_.source_text;
+  add_run_identity(summary);
   summary["stopped_early"] = fed_.stopped_early;
-  if (!live_) summary["speed"] = cfg_.source->speed;
   summary["track_lines"] = outputs_.lines();
   if (!outputs_.file_error().empty()) summary["tracks_file_error"] = outputs_.file_error();
   if (!outputs_.udp_error().empty()) summary["tracks_udp_error"] = outputs_.udp_error();

@@ -82,6 +82,8 @@ class Daemon {
   // Says once per change when the tracker's attitude source changes (none, image-only, IMU).
   void note_attitude_source(std::int64_t frame, tracking::AttitudeSource source);
   ServiceStatus service_status() const;
+  // The run's sequence, source and (replays) speed, for /status and the summary.
+  void add_run_identity(nlohmann::json& j) const;
   // GET /status: the status, the run's identity and the live page's tracks and cameras.
   std::string status_text() const;
 
@@ -91,7 +93,6 @@ class Daemon {
   bool live_ = false;
   sequence::LoadedSequence seq_;
   std::unique_ptr<pipeline::FrameChain> chain_;
-  bool dtm_unreadable_ = false;
   std::unique_ptr<pipeline::HorizonRefresher> horizon_;
   std::vector<sequence::ReplayEvent> schedule_;
   std::unique_ptr<capture::FrameSource> camera_;

@@ -7,8 +7,17 @@
 namespace aotrack::detectors {
 namespace {
 
+// Buffers reused from one detection to the next (no allocation per detection on the frame path).
+struct Scratch {
+  std::vector<std::uint8_t> ring, seen;
+  std::vector<int> stack;
+};
+
 double measure_one(const cv::Mat& image, const core::Detection& d, const ExtentParams& p,
-                   std::vector<std::uint8_t>& seen, std::vector<int>& stack) {
+                   Scratch& scratch) {
+  std::vector<std::uint8_t>& ring = scratch.ring;
+  std::vector<std::uint8_t>& seen = scratch.seen;
+  std::vector<int>& stack = scratch.stack;
   const core::PixelBox& b = d.box;
   const int grow = std::max(p.margin_px, static_cast<int>(std::max(b.width, b.height)));
   const int x0 = b.x - grow, y0 = b.y - grow;
@@ -17,8 +26,7 @@ double measure_one(const cv::Mat& image, const core::Detection& d, const ExtentP
   if (x1 - x0 > p.max_side_px || y1 - y0 > p.max_side_px) return 0.0;
   const int w = x1 - x0, h = y1 - y0;
   // The background: the median of the window's border (outside the object by `grow`).
-  std::vector<std::uint8_t> ring;
-  ring.reserve(static_cast<std::size_t>(2 * (w + h)));
+  ring.clear();
   for (int x = x0; x < x1; ++x) {
     ring.push_back(image.at<std::uint8_t>(y0, x));
     ring.push_back(image.at<std::uint8_t>(y1 - 1, x));
@@ -29,12 +37,13 @@ double measure_one(const cv::Mat& image, const core::Detection& d, const ExtentP
   }
   const auto mid = ring.begin() + static_cast<long>(ring.size() / 2);
   std::nth_element(ring.begin(), mid, ring.end());
-  const double bg = *mid;
-  // Its noise: the median absolute deviation, as a Gaussian sigma.
-  std::vector<double> dev(ring.size());
-  for (std::size_t k = 0; k < ring.size(); ++k) dev[k] = std::abs(ring[k] - bg);
-  std::nth_element(dev.begin(), dev.begin() + static_cast<long>(dev.size() / 2), dev.end());
-  const double sigma = std::max(0.5, 1.4826 * dev[dev.size() / 2]);
+  const int median = *mid;
+  const double bg = median;
+  // Its noise: the median absolute deviation (in place: the ring is not needed any more), as a
+  // Gaussian sigma.
+  for (std::uint8_t& v : ring) v = static_cast<std::uint8_t>(std::abs(v - median));
+  std::nth_element(ring.begin(), mid, ring.end());
+  const double sigma = std::max(0.5, 1.4826 * *mid);
   const double sign = d.polarity == core::Polarity::kDark ? -1.0 : 1.0;
   auto contrast = [&](int x, int y) { return sign * (image.at<std::uint8_t>(y, x) - bg); };
   // The strongest pixel of the detection's own box.
@@ -86,9 +95,8 @@ double measure_one(const cv::Mat& image, const core::Detection& d, const ExtentP
 void measure_extents(const cv::Mat& image, std::vector<core::Detection>& detections,
                      const ExtentParams& params) {
   if (image.empty() || image.type() != CV_8UC1) return;
-  std::vector<std::uint8_t> seen;
-  std::vector<int> stack;
-  for (core::Detection& d : detections) d.extent_px = measure_one(image, d, params, seen, stack);
+  Scratch scratch;
+  for (core::Detection& d : detections) d.extent_px = measure_one(image, d, params, scratch);
 }
 
 }  // namespace aotrack::detectors

@@ -4,17 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/app/preview_frames.h"
+
 namespace aotrack::app {
 namespace {
 
-pipeline::CameraFrame frame_with_sky() {
-  pipeline::CameraFrame cf;
-  cf.present = true;
-  cf.image = cv::Mat(1000, 2000, CV_8UC1, cv::Scalar(128));
-  cf.sky = cv::Mat::zeros(1000, 2000, CV_8UC1);
-  cf.sky.rowRange(0, 400).setTo(255);  // horizon at row 400
-  return cf;
-}
+using test::frame_with_sky;
 
 tracking::TrackReport track_at(double x, double y, bool valid) {
   tracking::TrackReport t;

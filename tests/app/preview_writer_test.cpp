@@ -7,19 +7,14 @@
 #include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 
+#include "tests/app/preview_frames.h"
+
 namespace aotrack::app {
 namespace {
 
 namespace fs = std::filesystem;
 
-pipeline::CameraFrame frame_with_sky() {
-  pipeline::CameraFrame cf;
-  cf.present = true;
-  cf.image = cv::Mat(1000, 2000, CV_8UC1, cv::Scalar(128));
-  cf.sky = cv::Mat::zeros(1000, 2000, CV_8UC1);
-  cf.sky.rowRange(0, 400).setTo(255);  // horizon at row 400
-  return cf;
-}
+using test::frame_with_sky;
 
 TEST(PreviewWriter, WritesEveryNthFrameAsPng) {
   const fs::path dir =
